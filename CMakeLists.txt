@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(fullact VERSION 0.1.0 LANGUAGES CXX)
+
+# FullAct: fully-actuated multirotor control modules for PX4-style autopilots.
+# The library (src/, include/) is firmware code; boards/ holds host targets (SITL, eval tool).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FULLACT_BUILD_TESTS "Build the unit and closed-loop tests" ON)
+option(FULLACT_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(FULLACT_BUILD_BOARDS "Build the host boards (SITL, fullact_eval)" ON)
+option(FULLACT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FULLACT_WERROR "Treat warnings as errors" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+set(FULLACT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
+    -Wnull-dereference)
+if(FULLACT_WERROR)
+  list(APPEND FULLACT_WARNINGS -Werror)
+endif()
+
+if(FULLACT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- the library ------------------------------------------------------------------------------
+add_library(fullact STATIC)
+add_library(fullact::fullact ALIAS fullact)
+target_include_directories(fullact PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(fullact PUBLIC Eigen3::Eigen)
+target_compile_features(fullact PUBLIC cxx_std_17)
+# Firmware rules: float maths must not silently promote to double, no exceptions or RTTI needed.
+target_compile_options(fullact PRIVATE ${FULLACT_WARNINGS} -Wdouble-promotion -fno-exceptions -fno-rtti)
+add_subdirectory(src)
+
+# ---- host boards ----------------------------------------------------------------------------------
+if(FULLACT_BUILD_BOARDS)
+  add_subdirectory(boards)
+endif()
+
+# ---- tests and benchmarks ---------------------------------------------------------------------
+if(FULLACT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# ---- install and package export ---------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS fullact EXPORT fullactTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/fullact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fullactTargets NAMESPACE fullact:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fullact)
+configure_package_config_file(cmake/fullactConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fullactConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fullact)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fullactConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fullactConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/fullactConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fullact)

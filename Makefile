@@ -1,0 +1,48 @@
+MAKEFLAGS += --no-print-directory
+# FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
+# `make test` runs every test (release build, then an ASan/UBSan build), `make bench` the benchmarks.
+JOBS      ?= 2
+BUILD     ?= build/release
+ASAN      ?= build/asan
+CMAKE_GEN ?= -G "Unix Makefiles"
+
+.PHONY: all deps configure build test test-release test-asan bench sitl eval docs clean
+
+all: build
+
+deps:
+	@bash cmake/deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	@cmake -S . -B $(BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+test-release: build
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+$(ASAN)/CMakeCache.txt:
+	@cmake -S . -B $(ASAN) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFULLACT_SANITIZE=ON \
+	  -DFULLACT_BUILD_BENCH=OFF >/dev/null
+
+test-asan: deps $(ASAN)/CMakeCache.txt
+	@cmake --build $(ASAN) -j$(JOBS)
+	@cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j$(JOBS) -LE no_sanitize
+
+test: test-release test-asan
+
+bench: build
+	@for b in $(BUILD)/test/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2 || exit 1; done
+
+sitl: build
+	@bash boards/sitl/run_paper_scenario.sh $(BUILD) out/sitl
+
+eval: build
+	@$(BUILD)/boards/eval/fullact_eval
+
+clean:
+	rm -rf build out

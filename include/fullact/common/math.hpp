@@ -1,0 +1,115 @@
+// Shared types and small maths helpers for the FullAct modules.
+// Conventions (DESIGN.md section 2): NED inertial frame, FRD body frame, Hamilton quaternions
+// (w, x, y, z) rotating body vectors into NED. Library code is float and heap-free.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdint>
+
+namespace fullact {
+
+using Vec2 = Eigen::Matrix<float, 2, 1>;
+using Vec3 = Eigen::Matrix<float, 3, 1>;
+using Mat3 = Eigen::Matrix<float, 3, 3>;
+using Quat = Eigen::Quaternion<float>;
+
+constexpr float kPi = 3.14159265358979323846f;
+constexpr float kGravity = 9.80665f;  // m/s^2, standard gravity as PX4 CONSTANTS_ONE_G
+
+constexpr float deg2rad(float deg) { return deg * (kPi / 180.f); }
+constexpr float rad2deg(float rad) { return rad * (180.f / kPi); }
+
+// Outcome of a call that can be refused (bad parameter, bad geometry, ...). The message is a static
+// string, so returning it needs no allocation.
+struct Result {
+  bool ok{true};
+  const char* message{""};
+  static constexpr Result success() { return {true, ""}; }
+  static constexpr Result failure(const char* why) { return {false, why}; }
+  explicit constexpr operator bool() const { return ok; }
+};
+
+inline bool isFinite(float v) { return std::isfinite(v); }
+template <typename Derived>
+inline bool isFinite(const Eigen::MatrixBase<Derived>& m) {
+  return m.allFinite();
+}
+inline bool isFinite(const Quat& q) { return q.coeffs().allFinite(); }
+
+// Angle wrapped into [-pi, pi).
+inline float wrapPi(float a) {
+  if (!std::isfinite(a)) {
+    return a;
+  }
+  a = std::fmod(a + kPi, 2.f * kPi);
+  if (a < 0.f) {
+    a += 2.f * kPi;
+  }
+  return a - kPi;
+}
+
+inline float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+// Yaw rotation about the down axis.
+inline Quat quatFromYaw(float yaw) { return Quat(Eigen::AngleAxisf(yaw, Vec3::UnitZ())); }
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), the ZYX Euler convention used by PX4 (paper eq. for fixed attitude).
+inline Quat quatFromEuler(float roll, float pitch, float yaw) {
+  return Quat(Eigen::AngleAxisf(yaw, Vec3::UnitZ()) * Eigen::AngleAxisf(pitch, Vec3::UnitY()) *
+              Eigen::AngleAxisf(roll, Vec3::UnitX()));
+}
+
+// ZYX Euler angles (roll, pitch, yaw) of a rotation matrix, as PX4's matrix::Eulerf, including its
+// handling of the pitch = +-90 deg singularity (roll set to zero, all rotation put in yaw).
+inline Vec3 eulerFromRotation(const Mat3& R) {
+  const float pitch = std::asin(clampf(-R(2, 0), -1.f, 1.f));
+  float roll;
+  float yaw;
+  if (std::fabs(pitch - kPi / 2.f) < 1.0e-3f) {
+    roll = 0.f;
+    yaw = std::atan2(R(1, 2), R(0, 2));
+  } else if (std::fabs(pitch + kPi / 2.f) < 1.0e-3f) {
+    roll = 0.f;
+    yaw = std::atan2(-R(1, 2), -R(0, 2));
+  } else {
+    roll = std::atan2(R(2, 1), R(2, 2));
+    yaw = std::atan2(R(1, 0), R(0, 0));
+  }
+  return Vec3(roll, pitch, yaw);
+}
+inline Vec3 eulerFromQuat(const Quat& q) { return eulerFromRotation(q.toRotationMatrix()); }
+
+// Tilt of an attitude: the angle between its body z axis and NED down, and the direction (from North
+// toward East) in which the thrust vector -z_B leans. Direction is 0 when there is no tilt.
+struct Tilt {
+  float angle{0.f};
+  float direction{0.f};
+};
+inline Tilt tiltOfBodyZ(const Vec3& body_z) {
+  Tilt t;
+  t.angle = std::acos(clampf(body_z.z() / body_z.norm(), -1.f, 1.f));
+  const float hx = -body_z.x();
+  const float hy = -body_z.y();
+  t.direction = (hx * hx + hy * hy > 1e-12f) ? std::atan2(hy, hx) : 0.f;
+  return t;
+}
+inline Tilt tiltOf(const Quat& q) { return tiltOfBodyZ(q * Vec3::UnitZ()); }
+
+// Rotation angle between two attitudes, in [0, pi].
+inline float angleBetween(const Quat& a, const Quat& b) {
+  const float d = std::fabs(a.coeffs().dot(b.coeffs()));
+  return 2.f * std::acos(clampf(d, 0.f, 1.f));
+}
+
+// Moves `from` toward `to` by at most `max_angle` (rad) along the shortest arc. Returns `to` when it is
+// within reach. Well defined for every pair of unit quaternions (no division by a vanishing sine).
+inline Quat rotateToward(const Quat& from, const Quat& to, float max_angle) {
+  const float angle = angleBetween(from, to);
+  if (!(angle > max_angle) || angle < 1e-6f) {
+    return to;
+  }
+  return from.slerp(max_angle / angle, to).normalized();
+}
+
+}  // namespace fullact

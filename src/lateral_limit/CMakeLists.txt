@@ -1,0 +1,1 @@
+target_sources(fullact PRIVATE LateralThrustLimit.cpp)

@@ -1,0 +1,87 @@
+#include "fullact/lateral_limit/LateralThrustLimit.hpp"
+
+namespace fullact {
+
+Result LateralThrustLimit::setConstant(float lat_max) {
+  if (!std::isfinite(lat_max) || lat_max < 0.f) {
+    return Result::failure("lateral thrust limit must be finite and >= 0");
+  }
+  constant_ = lat_max;
+  is_table_ = false;
+  return Result::success();
+}
+
+Result LateralThrustLimit::setTable(const Table& table) {
+  for (const auto& row : table) {
+    for (float v : row) {
+      if (!std::isfinite(v) || v < 0.f) {
+        return Result::failure("lateral thrust table entries must be finite and >= 0");
+      }
+    }
+  }
+  table_ = table;
+  is_table_ = true;
+  return Result::success();
+}
+
+float LateralThrustLimit::interpolateNormal(int dir_index, float normal_index) const {
+  const auto& row = table_[static_cast<size_t>(dir_index)];
+  const int j0 = static_cast<int>(normal_index);
+  if (j0 >= kNormalLevels - 1) {
+    return row[kNormalLevels - 1];
+  }
+  const float f = normal_index - static_cast<float>(j0);
+  return row[static_cast<size_t>(j0)] * (1.f - f) + row[static_cast<size_t>(j0 + 1)] * f;
+}
+
+float LateralThrustLimit::maxLateral(float direction, float normal) const {
+  if (!is_table_) {
+    return constant_;
+  }
+  if (!std::isfinite(direction) || !std::isfinite(normal)) {
+    return 0.f;
+  }
+  const float step = 2.f * kPi / static_cast<float>(kDirections);
+  float d = std::fmod(direction, 2.f * kPi);
+  if (d < 0.f) {
+    d += 2.f * kPi;
+  }
+  float di = d / step;
+  int i0 = static_cast<int>(di);
+  if (i0 >= kDirections) {  // d rounded up to 2 pi
+    i0 = 0;
+    di = 0.f;
+  }
+  const int i1 = (i0 + 1) % kDirections;
+  const float fd = di - static_cast<float>(i0);
+  const float nj =
+      clampf(normal, 0.f, kNormalMax) * static_cast<float>(kNormalLevels - 1) / kNormalMax;
+  return interpolateNormal(i0, nj) * (1.f - fd) + interpolateNormal(i1, nj) * fd;
+}
+
+float LateralThrustLimit::maxLateral(const Vec2& lateral, float normal) const {
+  if (!is_table_) {
+    return constant_;
+  }
+  if (lateral.squaredNorm() < 1e-12f) {
+    return minOverDirections(normal);
+  }
+  return maxLateral(std::atan2(lateral.y(), lateral.x()), normal);
+}
+
+float LateralThrustLimit::minOverDirections(float normal) const {
+  if (!is_table_) {
+    return constant_;
+  }
+  const float nj =
+      clampf(std::isfinite(normal) ? normal : 0.f, 0.f, kNormalMax) *
+      static_cast<float>(kNormalLevels - 1) / kNormalMax;
+  float m = interpolateNormal(0, nj);
+  for (int i = 1; i < kDirections; ++i) {
+    const float v = interpolateNormal(i, nj);
+    m = v < m ? v : m;
+  }
+  return m;
+}
+
+}  // namespace fullact

@@ -1,0 +1,1 @@
+# tests of the attitude_setpoint module

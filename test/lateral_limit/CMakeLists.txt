@@ -1,0 +1,1 @@
+# tests of the lateral_limit module

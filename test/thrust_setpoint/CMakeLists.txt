@@ -1,0 +1,1 @@
+# tests of the thrust_setpoint module
