@@ -1,1 +1,1 @@
-# sources of the attitude_setpoint module
+target_sources(fullact PRIVATE AttitudeSetpointGenerator.cpp)

@@ -1,1 +1,1 @@
-# sources of the thrust_setpoint module
+target_sources(fullact PRIVATE ThrustSetpointGenerator.cpp)

@@ -1,1 +1,1 @@
-# tests of the attitude_setpoint module
+fullact_add_test(test_attitude_setpoint SOURCES test_attitude_setpoint.cpp)

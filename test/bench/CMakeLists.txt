@@ -7,3 +7,9 @@ function(fullact_add_bench name)
   target_compile_options(bench_${name} PRIVATE ${FULLACT_WARNINGS})
   target_compile_definitions(bench_${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
+
+# Each topic's benchmarks live in their own <topic>.cmake beside this file.
+file(GLOB FULLACT_BENCH_TOPICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(topic ${FULLACT_BENCH_TOPICS})
+  include(${topic})
+endforeach()

@@ -1,1 +1,1 @@
-# tests of the lateral_limit module
+fullact_add_test(test_lateral_limit SOURCES test_lateral_limit.cpp)

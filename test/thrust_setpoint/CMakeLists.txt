@@ -1,1 +1,1 @@
-# tests of the thrust_setpoint module
+fullact_add_test(test_thrust_setpoint SOURCES test_thrust_setpoint.cpp)

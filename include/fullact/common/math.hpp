@@ -96,20 +96,26 @@ inline Tilt tiltOfBodyZ(const Vec3& body_z) {
 }
 inline Tilt tiltOf(const Quat& q) { return tiltOfBodyZ(q * Vec3::UnitZ()); }
 
-// Rotation angle between two attitudes, in [0, pi].
+// Rotation angle between two unit attitudes, in [0, pi]. atan2 of the relative rotation keeps full
+// precision for small angles, where acos of a dot product near 1 loses it.
 inline float angleBetween(const Quat& a, const Quat& b) {
-  const float d = std::fabs(a.coeffs().dot(b.coeffs()));
-  return 2.f * std::acos(clampf(d, 0.f, 1.f));
+  const Quat d = a.conjugate() * b;
+  return 2.f * std::atan2(d.vec().norm(), std::fabs(d.w()));
 }
 
 // Moves `from` toward `to` by at most `max_angle` (rad) along the shortest arc. Returns `to` when it is
 // within reach. Well defined for every pair of unit quaternions (no division by a vanishing sine).
 inline Quat rotateToward(const Quat& from, const Quat& to, float max_angle) {
-  const float angle = angleBetween(from, to);
-  if (!(angle > max_angle) || angle < 1e-6f) {
+  Quat d = from.conjugate() * to;  // relative rotation, in the body of `from`
+  if (d.w() < 0.f) {
+    d.coeffs() = -d.coeffs();  // shortest arc
+  }
+  const float sin_half = d.vec().norm();
+  const float angle = 2.f * std::atan2(sin_half, d.w());
+  if (!(angle > max_angle) || sin_half < 1e-9f) {
     return to;
   }
-  return from.slerp(max_angle / angle, to).normalized();
+  return (from * Quat(Eigen::AngleAxisf(max_angle, d.vec() / sin_half))).normalized();
 }
 
 }  // namespace fullact

@@ -1,0 +1,109 @@
+// Attitude Setpoint Generator (paper section 3).
+//
+// From the desired thrust F_des^I (NED, gravity compensated, normalized), the desired yaw and the
+// current attitude, builds the attitude setpoint of the selected attitude strategy. Switching the
+// strategy or its parameters in flight is bumpless: the setpoint then rotates toward the new target at
+// most FA_SW_RATE, never steps. Invalid input never reaches the output: the last valid setpoint is
+// held (or level at the current yaw before the first valid input) and a flag says so.
+#pragma once
+
+#include "fullact/common/math.hpp"
+#include "fullact/lateral_limit/LateralThrustLimit.hpp"
+
+namespace fullact {
+
+// Values of FA_ATT_MODE.
+enum class AttitudeStrategy : uint8_t {
+  FullTilt = 0,
+  MinimumTilt = 1,
+  ZeroTilt = 2,
+  FixedTilt = 3,
+  FixedAttitude = 4,
+  FullPose = 5,
+};
+constexpr int kAttitudeStrategyCount = 6;
+const char* toString(AttitudeStrategy s);
+
+struct AttitudeSetpointParams {
+  AttitudeStrategy strategy{AttitudeStrategy::FullTilt};  // FA_ATT_MODE
+  float tilt_angle{0.f};      // FA_TILT_ANG [rad], fixed-tilt angle lambda_des, [0, pi/2]
+  float tilt_direction{0.f};  // FA_TILT_DIR [rad], kappa_des from North toward East, [-pi, pi]
+  float roll{0.f};            // FA_ROLL [rad], fixed-attitude phi_des, [-pi/2, pi/2]
+  float pitch{0.f};           // FA_PITCH [rad], fixed-attitude theta_des, [-pi/2, pi/2]
+  float switch_rate{deg2rad(30.f)};  // FA_SW_RATE [rad/s], > 0
+
+  Result validate() const;
+};
+
+struct AttitudeSetpointInput {
+  Vec3 thrust_ned{0.f, 0.f, 0.f};  // F_des^I, normalized, gravity compensated
+  float yaw{0.f};                  // psi_des [rad]
+  Quat q_current{Quat::Identity()};
+  // Full-pose strategy only: the attitude of the 6-D setpoint. Ignored by the other strategies.
+  Quat q_pose{Quat::Identity()};
+  float dt{0.f};  // [s] since the previous update; used by the bumpless transition
+};
+
+// Status bits.
+enum AttitudeSetpointFlags : uint16_t {
+  kAttInputInvalid = 1u << 0,      // non-finite input: output held
+  kAttTransition = 1u << 1,        // rotating toward a newly selected strategy / parameter set
+  kAttUnderactuated = 1u << 2,     // airframe cannot make lateral thrust: forced to full-tilt
+  kAttZeroThrust = 1u << 3,        // |F_des| ~ 0: level setpoint (PX4 behaviour)
+  kAttMinTiltLateralOnly = 1u << 4,  // minimum-tilt demand fits the lateral limit: zero tilt
+};
+
+struct AttitudeSetpoint {
+  Quat q{Quat::Identity()};          // attitude setpoint, body -> NED
+  Vec3 euler{0.f, 0.f, 0.f};         // roll, pitch, yaw of q (ZYX), for logging
+  float tilt{0.f};                   // angle between the setpoint's z axis and down [rad]
+  float tilt_direction{0.f};         // direction in which its thrust axis leans [rad from North]
+  AttitudeStrategy strategy{AttitudeStrategy::FullTilt};  // strategy in force
+  uint16_t flags{0};
+};
+
+class AttitudeSetpointGenerator {
+ public:
+  // Refused parameters leave the previous ones in force.
+  Result setParams(const AttitudeSetpointParams& params);
+  const AttitudeSetpointParams& params() const { return params_; }
+
+  // The limit object shared with the Thrust Setpoint Generator (minimum-tilt uses it). Must outlive
+  // the generator; nullptr means no lateral capacity (minimum-tilt then equals full-tilt).
+  void setLateralLimit(const LateralThrustLimit* limit) { limit_ = limit; }
+
+  // An underactuated airframe (allocation rank < 6) can only fly full-tilt.
+  void setFullyActuated(bool fully_actuated) { fully_actuated_ = fully_actuated; }
+
+  // The reference fork's "estimate" mode: fly full-tilt into the wind, then call this to store the
+  // measured tilt angle/direction as the fixed-tilt parameters and roll/pitch as the fixed-attitude
+  // parameters. Refuses a non-finite attitude. The new values are returned by params().
+  Result captureTilt(const Quat& q_measured);
+
+  AttitudeSetpoint update(const AttitudeSetpointInput& in);
+
+  // Steady-state target of a strategy, without transition or input checks (input must be finite).
+  // Public so tools and tests can evaluate a strategy directly.
+  static Quat target(const AttitudeSetpointParams& p, const AttitudeSetpointInput& in,
+                     const LateralThrustLimit* limit, uint16_t* flags = nullptr);
+
+  // Clears the history (held setpoint, transition), e.g. when the vehicle is disarmed.
+  void reset();
+
+ private:
+  AttitudeSetpointParams params_{};
+  const LateralThrustLimit* limit_{nullptr};
+  bool fully_actuated_{true};
+
+  Quat last_q_{Quat::Identity()};
+  bool have_last_{false};
+  bool transition_{false};
+  AttitudeStrategy last_strategy_{AttitudeStrategy::FullTilt};
+};
+
+// PX4 bodyzToAttitude: the attitude whose z axis is `body_z` (NED, any length) and whose x axis
+// points toward `yaw` as far as the tilt allows (paper: i_S = y_C x k_S, j_S = k_S x i_S). Zero
+// vector: level. Inverted: nose kept to the front. z axis in the XY plane: x axis set to down.
+Quat attitudeFromBodyZ(Vec3 body_z, float yaw);
+
+}  // namespace fullact

@@ -1,0 +1,251 @@
+#include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
+
+#include <cfloat>
+
+namespace fullact {
+
+namespace {
+
+const Vec3 kDown(0.f, 0.f, 1.f);  // k_I
+
+// z axis of the setpoint tilted by `angle` from k_I so that the thrust axis -k_S leans toward the
+// horizontal unit direction (cx, cy). This is Rodrigues' formula of the paper for the axis
+// r = (cx, cy, 0) x k_I, written out: r . k_I = 0 and r x k_I = -(cx, cy, 0).
+Vec3 tiltedBodyZ(float angle, float cx, float cy) {
+  const float s = std::sin(angle);
+  return Vec3(-cx * s, -cy * s, std::cos(angle));
+}
+
+bool isUnitQuat(const Quat& q) {
+  const float n = q.squaredNorm();
+  return isFinite(q) && n > 0.25f && n < 4.f;  // far from zero; normalized before use
+}
+
+}  // namespace
+
+const char* toString(AttitudeStrategy s) {
+  switch (s) {
+    case AttitudeStrategy::FullTilt: return "full_tilt";
+    case AttitudeStrategy::MinimumTilt: return "min_tilt";
+    case AttitudeStrategy::ZeroTilt: return "zero_tilt";
+    case AttitudeStrategy::FixedTilt: return "fixed_tilt";
+    case AttitudeStrategy::FixedAttitude: return "fixed_attitude";
+    case AttitudeStrategy::FullPose: return "full_pose";
+  }
+  return "unknown";
+}
+
+Result AttitudeSetpointParams::validate() const {
+  if (static_cast<int>(strategy) >= kAttitudeStrategyCount) {
+    return Result::failure("FA_ATT_MODE: unknown attitude strategy (valid 0..5)");
+  }
+  if (!std::isfinite(tilt_angle) || tilt_angle < 0.f || tilt_angle > kPi / 2.f + 1e-6f) {
+    return Result::failure("FA_TILT_ANG: fixed-tilt angle must be within [0, 90] deg");
+  }
+  if (!std::isfinite(tilt_direction) || std::fabs(tilt_direction) > kPi + 1e-6f) {
+    return Result::failure("FA_TILT_DIR: tilt direction must be within [-180, 180] deg");
+  }
+  if (!std::isfinite(roll) || std::fabs(roll) > kPi / 2.f + 1e-6f) {
+    return Result::failure("FA_ROLL: fixed-attitude roll must be within [-90, 90] deg");
+  }
+  if (!std::isfinite(pitch) || std::fabs(pitch) > kPi / 2.f + 1e-6f) {
+    return Result::failure("FA_PITCH: fixed-attitude pitch must be within [-90, 90] deg");
+  }
+  if (!std::isfinite(switch_rate) || switch_rate <= 0.f) {
+    return Result::failure("FA_SW_RATE: switch rate must be > 0");
+  }
+  return Result::success();
+}
+
+Quat attitudeFromBodyZ(Vec3 body_z, float yaw) {
+  if (body_z.squaredNorm() < FLT_EPSILON) {
+    body_z = kDown;  // no direction: level
+  }
+  body_z.normalize();
+  const Vec3 y_c(-std::sin(yaw), std::cos(yaw), 0.f);
+  Vec3 body_x = y_c.cross(body_z);
+  if (body_z.z() < 0.f) {
+    body_x = -body_x;  // inverted: keep the nose to the front
+  }
+  if (std::fabs(body_z.z()) < 1e-6f) {
+    body_x = kDown;  // thrust in the XY plane: yaw cannot be honoured, any orthogonal x will do
+  }
+  body_x.normalize();
+  Mat3 r;
+  r.col(0) = body_x;
+  r.col(1) = body_z.cross(body_x);
+  r.col(2) = body_z;
+  return Quat(r).normalized();
+}
+
+Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p,
+                                       const AttitudeSetpointInput& in,
+                                       const LateralThrustLimit* limit, uint16_t* flags) {
+  uint16_t f = 0;
+  const Vec3& thr = in.thrust_ned;
+  const bool zero_thrust = thr.squaredNorm() < FLT_EPSILON;
+  Quat q;
+  switch (p.strategy) {
+    case AttitudeStrategy::FullTilt:
+      if (zero_thrust) {
+        f |= kAttZeroThrust;
+      }
+      q = attitudeFromBodyZ(-thr, in.yaw);
+      break;
+
+    case AttitudeStrategy::MinimumTilt: {
+      const float f_norm = thr.norm();
+      const float f_hor = std::hypot(thr.x(), thr.y());
+      if (zero_thrust) {
+        f |= kAttZeroThrust;
+        q = quatFromYaw(in.yaw);
+        break;
+      }
+      // F_lmax in the direction of the horizontal demand. For small tilt that direction, seen in the
+      // body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu). Two
+      // fixed-point passes settle a direction/thrust dependent limit; a constant one needs none.
+      const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
+      float l_max = 0.f;
+      if (limit != nullptr) {
+        l_max = limit->maxLateral(dir_body, f_norm);
+        if (limit->isTable()) {
+          for (int i = 0; i < 2; ++i) {
+            const float mu = std::asin(clampf(l_max / f_norm, 0.f, 1.f));
+            l_max = limit->maxLateral(dir_body, f_norm * std::cos(mu));
+          }
+        }
+      }
+      if (f_hor <= l_max) {
+        f |= kAttMinTiltLateralOnly;
+        q = quatFromYaw(in.yaw);
+        break;
+      }
+      // lambda = chi - mu (paper eq. min-tilt). chi measured from the upward vertical so that a
+      // downward demand (inverted) still gives the right angle.
+      const float chi = std::atan2(f_hor, -thr.z());
+      const float mu = std::asin(clampf(l_max / f_norm, 0.f, 1.f));
+      const float lambda = chi - mu;
+      q = attitudeFromBodyZ(tiltedBodyZ(lambda, thr.x() / f_hor, thr.y() / f_hor), in.yaw);
+      break;
+    }
+
+    case AttitudeStrategy::ZeroTilt:
+      q = quatFromYaw(in.yaw);
+      break;
+
+    case AttitudeStrategy::FixedTilt:
+      q = attitudeFromBodyZ(
+          tiltedBodyZ(p.tilt_angle, std::cos(p.tilt_direction), std::sin(p.tilt_direction)),
+          in.yaw);
+      break;
+
+    case AttitudeStrategy::FixedAttitude:
+      q = quatFromEuler(p.roll, p.pitch, in.yaw);
+      break;
+
+    case AttitudeStrategy::FullPose:
+      q = in.q_pose.normalized();
+      break;
+
+    default:
+      q = quatFromYaw(in.yaw);
+      break;
+  }
+  if (flags != nullptr) {
+    *flags = static_cast<uint16_t>(*flags | f);
+  }
+  return q;
+}
+
+Result AttitudeSetpointGenerator::setParams(const AttitudeSetpointParams& params) {
+  const Result r = params.validate();
+  if (!r) {
+    return r;
+  }
+  const bool changed = params.strategy != params_.strategy ||
+                       params.tilt_angle != params_.tilt_angle ||
+                       params.tilt_direction != params_.tilt_direction ||
+                       params.roll != params_.roll || params.pitch != params_.pitch;
+  params_ = params;
+  if (changed && have_last_) {
+    transition_ = true;
+  }
+  return Result::success();
+}
+
+Result AttitudeSetpointGenerator::captureTilt(const Quat& q_measured) {
+  if (!isUnitQuat(q_measured)) {
+    return Result::failure("captureTilt: measured attitude is not a finite unit quaternion");
+  }
+  const Quat q = q_measured.normalized();
+  const Tilt t = tiltOf(q);
+  const Vec3 e = eulerFromQuat(q);
+  AttitudeSetpointParams p = params_;
+  p.tilt_angle = clampf(t.angle, 0.f, kPi / 2.f);
+  p.tilt_direction = wrapPi(t.direction);
+  p.roll = clampf(e.x(), -kPi / 2.f, kPi / 2.f);
+  p.pitch = clampf(e.y(), -kPi / 2.f, kPi / 2.f);
+  return setParams(p);
+}
+
+void AttitudeSetpointGenerator::reset() {
+  have_last_ = false;
+  transition_ = false;
+  last_q_ = Quat::Identity();
+}
+
+AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& in) {
+  AttitudeSetpoint out;
+  AttitudeSetpointParams p = params_;
+  if (!fully_actuated_ && p.strategy != AttitudeStrategy::FullTilt) {
+    p.strategy = AttitudeStrategy::FullTilt;
+    out.flags |= kAttUnderactuated;
+  }
+  out.strategy = p.strategy;
+
+  const bool valid = isFinite(in.thrust_ned) && std::isfinite(in.yaw) &&
+                     isUnitQuat(in.q_current) && std::isfinite(in.dt) && in.dt >= 0.f &&
+                     (p.strategy != AttitudeStrategy::FullPose || isUnitQuat(in.q_pose));
+  if (!valid) {
+    out.flags |= kAttInputInvalid;
+    if (have_last_) {
+      out.q = last_q_;
+    } else {
+      // Nothing valid yet: level at the current heading (or North).
+      float yaw = 0.f;
+      if (isUnitQuat(in.q_current)) {
+        yaw = eulerFromQuat(in.q_current.normalized()).z();
+      }
+      out.q = quatFromYaw(yaw);
+    }
+  } else {
+    const Quat q_target = target(p, in, limit_, &out.flags);
+    if (have_last_ && p.strategy != last_strategy_) {
+      transition_ = true;
+    }
+    if (!have_last_ || !transition_) {
+      out.q = q_target;
+    } else {
+      out.q = rotateToward(last_q_, q_target, p.switch_rate * in.dt);
+      // Done once the setpoint has caught up with the (possibly moving) target.
+      if (angleBetween(out.q, q_target) < 1e-4f) {
+        transition_ = false;
+        out.q = q_target;
+      }
+    }
+    if (transition_) {
+      out.flags |= kAttTransition;
+    }
+    last_q_ = out.q;
+    last_strategy_ = p.strategy;
+    have_last_ = true;
+  }
+
+  out.euler = eulerFromQuat(out.q);
+  const Tilt t = tiltOf(out.q);
+  out.tilt = t.angle;
+  out.tilt_direction = t.direction;
+  return out;
+}
+
+}  // namespace fullact

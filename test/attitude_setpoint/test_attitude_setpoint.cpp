@@ -1,0 +1,408 @@
+// Attitude Setpoint Generator: hand-computed cases, properties over random inputs, switching, edges.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
+#include "support/random.hpp"
+
+using namespace fullact;
+
+namespace {
+
+constexpr int kRandomCases = 10000;
+
+AttitudeSetpointParams withStrategy(AttitudeStrategy s) {
+  AttitudeSetpointParams p;
+  p.strategy = s;
+  return p;
+}
+
+Quat steadyTarget(AttitudeStrategy s, const Vec3& thrust, float yaw, const LateralThrustLimit* lim,
+                  AttitudeSetpointParams p = {}) {
+  p.strategy = s;
+  AttitudeSetpointInput in;
+  in.thrust_ned = thrust;
+  in.yaw = yaw;
+  return AttitudeSetpointGenerator::target(p, in, lim);
+}
+
+float tiltDeg(const Quat& q) { return rad2deg(tiltOf(q).angle); }
+
+void expectOrthonormal(const Quat& q) {
+  const Mat3 r = q.toRotationMatrix();
+  EXPECT_LT((r.transpose() * r - Mat3::Identity()).norm(), 1e-5f);
+  EXPECT_NEAR(r.determinant(), 1.f, 1e-5f);
+}
+
+LateralThrustLimit constantLimit(float v) {
+  LateralThrustLimit l;
+  EXPECT_TRUE(l.setConstant(v).ok);
+  return l;
+}
+
+}  // namespace
+
+// ---- hand-computed cases (DESIGN.md section 3) ------------------------------------------------
+
+TEST(AttitudeSetpointWorked, FullAndMinimumTiltOneOneAcceleration) {
+  // Desired acceleration (1, 1, 0) m/s^2: thrust proportional to (1, 1, -g), lateral limit 0.5 m/s^2.
+  const Vec3 thrust(1.f, 1.f, -kGravity);
+  const LateralThrustLimit lim = constantLimit(0.5f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::FullTilt, thrust, 0.f, &lim)), 8.206f, 2e-3f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 5.313f, 2e-3f);
+}
+
+TEST(AttitudeSetpointWorked, FullAndMinimumTiltForwardAcceleration) {
+  const Vec3 thrust(1.f, 0.f, -kGravity);
+  const LateralThrustLimit lim = constantLimit(0.5f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::FullTilt, thrust, 0.f, &lim)), 5.822f, 2e-3f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 2.915f, 2e-3f);
+}
+
+TEST(AttitudeSetpointWorked, FullTiltPointsBodyZAgainstThrust) {
+  // Forward thrust at yaw 0 pitches the nose down: negative pitch of atan(0.1 / 0.5).
+  const Quat q = steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.1f, 0.f, -0.5f), 0.f, nullptr);
+  const Vec3 e = eulerFromQuat(q);
+  EXPECT_NEAR(e.x(), 0.f, 1e-6f);
+  EXPECT_NEAR(e.y(), -std::atan(0.2f), 1e-6f);
+  EXPECT_NEAR(e.z(), 0.f, 1e-6f);
+  // East thrust rolls right (positive roll).
+  const Vec3 e2 = eulerFromQuat(steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.f, 0.1f, -0.5f), 0.f,
+                                             nullptr));
+  EXPECT_NEAR(e2.x(), std::atan(0.2f), 1e-6f);
+}
+
+TEST(AttitudeSetpointWorked, ZeroTiltIsYawOnly) {
+  const float yaw = deg2rad(30.f);
+  const Mat3 r = steadyTarget(AttitudeStrategy::ZeroTilt, Vec3(0.3f, -0.2f, -0.5f), yaw, nullptr)
+                     .toRotationMatrix();
+  Mat3 expected;
+  expected << std::cos(yaw), -std::sin(yaw), 0.f, std::sin(yaw), std::cos(yaw), 0.f, 0.f, 0.f, 1.f;
+  EXPECT_LT((r - expected).norm(), 1e-6f);
+}
+
+TEST(AttitudeSetpointWorked, FixedTiltLeansThrustTowardDirection) {
+  AttitudeSetpointParams p;
+  p.tilt_angle = deg2rad(7.5f);
+  p.tilt_direction = deg2rad(90.f);  // thrust leans East: a roll to the right at yaw 0
+  const Quat q = steadyTarget(AttitudeStrategy::FixedTilt, Vec3(0.f, 0.f, -0.5f), 0.f, nullptr, p);
+  const Vec3 e = eulerFromQuat(q);
+  EXPECT_NEAR(rad2deg(e.x()), 7.5f, 1e-4f);
+  EXPECT_NEAR(rad2deg(e.y()), 0.f, 1e-4f);
+  // The same tilt at yaw 90 deg becomes a pitch-down (the nose points East).
+  const Vec3 e90 = eulerFromQuat(
+      steadyTarget(AttitudeStrategy::FixedTilt, Vec3(0.f, 0.f, -0.5f), deg2rad(90.f), nullptr, p));
+  EXPECT_NEAR(rad2deg(e90.x()), 0.f, 1e-4f);
+  EXPECT_NEAR(rad2deg(e90.y()), -7.5f, 1e-4f);
+  EXPECT_NEAR(rad2deg(e90.z()), 90.f, 1e-4f);
+}
+
+TEST(AttitudeSetpointWorked, FixedAttitudeIsPaperEulerMatrix) {
+  AttitudeSetpointParams p;
+  p.roll = deg2rad(5.f);
+  p.pitch = deg2rad(-3.f);
+  const float yaw = deg2rad(40.f);
+  const Mat3 r = steadyTarget(AttitudeStrategy::FixedAttitude, Vec3(0.f, 0.f, -0.5f), yaw, nullptr, p)
+                     .toRotationMatrix();
+  const float cph = std::cos(p.roll), sph = std::sin(p.roll), cth = std::cos(p.pitch),
+              sth = std::sin(p.pitch), cps = std::cos(yaw), sps = std::sin(yaw);
+  Mat3 expected;  // the paper's fixed-attitude equation, term by term
+  expected << cth * cps, sph * sth * cps - cph * sps, cph * sth * cps + sph * sps,  //
+      cth * sps, sph * sth * sps + cph * cps, cph * sth * sps - sph * cps,          //
+      -sth, sph * cth, cph * cth;
+  EXPECT_LT((r - expected).norm(), 1e-6f);
+}
+
+// ---- PX4 bodyzToAttitude edge cases ------------------------------------------------------------
+
+TEST(AttitudeSetpointEdges, ZeroThrustIsLevelAtYaw) {
+  const float yaw = 1.2f;
+  for (auto s : {AttitudeStrategy::FullTilt, AttitudeStrategy::MinimumTilt}) {
+    uint16_t flags = 0;
+    AttitudeSetpointInput in;
+    in.thrust_ned = Vec3::Zero();
+    in.yaw = yaw;
+    const Quat q = AttitudeSetpointGenerator::target(withStrategy(s), in, nullptr, &flags);
+    EXPECT_LT(angleBetween(q, quatFromYaw(yaw)), 1e-5f);
+    EXPECT_TRUE(flags & kAttZeroThrust);
+  }
+}
+
+TEST(AttitudeSetpointEdges, ThrustInHorizontalPlaneGivesXAxisDown) {
+  const Quat q = steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.f, 1.f, 0.f), 0.3f, nullptr);
+  const Mat3 r = q.toRotationMatrix();
+  EXPECT_TRUE(isFinite(q));
+  EXPECT_LT((r.col(0) - Vec3(0.f, 0.f, 1.f)).norm(), 1e-6f);
+  EXPECT_LT((r.col(2) - Vec3(0.f, -1.f, 0.f)).norm(), 1e-6f);
+  expectOrthonormal(q);
+}
+
+TEST(AttitudeSetpointEdges, InvertedThrustKeepsNoseToFront) {
+  const float yaw = 0.7f;
+  const Mat3 r = steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.f, 0.f, 0.5f), yaw, nullptr)
+                     .toRotationMatrix();
+  EXPECT_LT((r.col(2) - Vec3(0.f, 0.f, -1.f)).norm(), 1e-6f);
+  EXPECT_LT((r.col(0) - Vec3(std::cos(yaw), std::sin(yaw), 0.f)).norm(), 1e-6f);
+}
+
+TEST(AttitudeSetpointEdges, UnderactuatedFallsBackToFullTilt) {
+  AttitudeSetpointGenerator gen;
+  ASSERT_TRUE(gen.setParams(withStrategy(AttitudeStrategy::ZeroTilt)).ok);
+  gen.setFullyActuated(false);
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.2f, 0.f, -0.5f);
+  in.dt = 0.004f;
+  const AttitudeSetpoint out = gen.update(in);
+  EXPECT_EQ(out.strategy, AttitudeStrategy::FullTilt);
+  EXPECT_TRUE(out.flags & kAttUnderactuated);
+  EXPECT_NEAR(out.tilt, std::atan(0.4f), 1e-6f);
+}
+
+// ---- properties over random inputs -------------------------------------------------------------
+
+class AttitudeStrategyProperties : public ::testing::TestWithParam<AttitudeStrategy> {};
+
+TEST_P(AttitudeStrategyProperties, OrthonormalAndYawKept) {
+  test::Rng rng(1234u + static_cast<uint32_t>(GetParam()));
+  const LateralThrustLimit lim = constantLimit(0.15f);
+  for (int i = 0; i < kRandomCases; ++i) {
+    AttitudeSetpointParams p;
+    p.tilt_angle = rng.uniform(0.f, deg2rad(60.f));
+    p.tilt_direction = rng.uniform(-kPi, kPi);
+    p.roll = rng.uniform(-deg2rad(60.f), deg2rad(60.f));
+    p.pitch = rng.uniform(-deg2rad(60.f), deg2rad(60.f));
+    const Vec3 thrust = rng.thrustDemand();
+    const float yaw = rng.uniform(-kPi, kPi);
+    AttitudeSetpointInput in;
+    in.thrust_ned = thrust;
+    in.yaw = yaw;
+    in.q_pose = rng.quat();
+    p.strategy = GetParam();
+    const Quat q = AttitudeSetpointGenerator::target(p, in, &lim);
+    ASSERT_TRUE(isFinite(q));
+    expectOrthonormal(q);
+    if (GetParam() != AttitudeStrategy::FullPose) {
+      // The x axis points toward the requested yaw: ZYX yaw equals the request.
+      EXPECT_NEAR(wrapPi(eulerFromQuat(q).z() - yaw), 0.f, 2e-4f) << "case " << i;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllStrategies, AttitudeStrategyProperties,
+                         ::testing::Values(AttitudeStrategy::FullTilt, AttitudeStrategy::MinimumTilt,
+                                           AttitudeStrategy::ZeroTilt, AttitudeStrategy::FixedTilt,
+                                           AttitudeStrategy::FixedAttitude,
+                                           AttitudeStrategy::FullPose),
+                         [](const ::testing::TestParamInfo<AttitudeStrategy>& tp) { return std::string(toString(tp.param)); });
+
+TEST(AttitudeSetpointProperties, FullTiltTiltIsThrustAngle) {
+  test::Rng rng(11u);
+  for (int i = 0; i < kRandomCases; ++i) {
+    const Vec3 t = rng.thrustDemand(2.f);
+    const Quat q = steadyTarget(AttitudeStrategy::FullTilt, t, rng.uniform(-kPi, kPi), nullptr);
+    const Tilt tilt = tiltOf(q);
+    EXPECT_NEAR(tilt.angle, std::atan2(std::hypot(t.x(), t.y()), -t.z()), 2e-4f);
+    // Thrust axis -z_B parallel to the demand.
+    EXPECT_LT(((q * Vec3(0.f, 0.f, -1.f)) - t.normalized()).norm(), 1e-5f);
+  }
+}
+
+TEST(AttitudeSetpointProperties, MinimumTiltSmallerThanFullTiltSameDirection) {
+  test::Rng rng(12u);
+  for (int i = 0; i < kRandomCases; ++i) {
+    const float l_max = rng.uniform(0.f, 0.3f);
+    const LateralThrustLimit lim = constantLimit(l_max);
+    const Vec3 t = rng.thrustDemand(1.f);
+    const float yaw = rng.uniform(-kPi, kPi);
+    const Tilt full = tiltOf(steadyTarget(AttitudeStrategy::FullTilt, t, yaw, &lim));
+    const Quat q_min = steadyTarget(AttitudeStrategy::MinimumTilt, t, yaw, &lim);
+    const Tilt min = tiltOf(q_min);
+    EXPECT_LE(min.angle, full.angle + 1e-5f);
+    const float f = t.norm(), h = std::hypot(t.x(), t.y());
+    const float expected = h <= l_max ? 0.f : std::atan2(h, -t.z()) - std::asin(l_max / f);
+    EXPECT_NEAR(min.angle, expected, 3e-4f) << "case " << i;
+    if (min.angle > 1e-3f) {
+      EXPECT_NEAR(wrapPi(min.direction - full.direction), 0.f, 1e-3f);
+    }
+    // The lateral part of the demand in the minimum-tilt body frame uses exactly the limit.
+    const Vec3 body = q_min.conjugate() * t;
+    if (h > l_max) {
+      EXPECT_NEAR(std::hypot(body.x(), body.y()), l_max, 2e-4f);
+    }
+  }
+}
+
+TEST(AttitudeSetpointProperties, ZeroFixedTiltFixedAttitudeAsSet) {
+  test::Rng rng(13u);
+  for (int i = 0; i < kRandomCases; ++i) {
+    const Vec3 t = rng.thrustDemand();
+    const float yaw = rng.uniform(-kPi, kPi);
+    AttitudeSetpointParams p;
+    p.tilt_angle = rng.uniform(0.001f, deg2rad(60.f));
+    p.tilt_direction = rng.uniform(-kPi, kPi);
+    p.roll = rng.uniform(-deg2rad(60.f), deg2rad(60.f));
+    p.pitch = rng.uniform(-deg2rad(60.f), deg2rad(60.f));
+
+    const Quat zero = steadyTarget(AttitudeStrategy::ZeroTilt, t, yaw, nullptr, p);
+    EXPECT_LT(((zero * Vec3::UnitZ()) - Vec3::UnitZ()).norm(), 1e-6f);
+
+    const Tilt ft = tiltOf(steadyTarget(AttitudeStrategy::FixedTilt, t, yaw, nullptr, p));
+    EXPECT_NEAR(ft.angle, p.tilt_angle, 2e-4f);
+    EXPECT_NEAR(wrapPi(ft.direction - p.tilt_direction), 0.f, 2e-4f);
+
+    const Vec3 e = eulerFromQuat(steadyTarget(AttitudeStrategy::FixedAttitude, t, yaw, nullptr, p));
+    EXPECT_NEAR(e.x(), p.roll, 1e-4f);
+    EXPECT_NEAR(e.y(), p.pitch, 1e-4f);
+  }
+}
+
+// ---- generator: validation, invalid input, capture, bumpless switching ----------------------
+
+TEST(AttitudeSetpointGeneratorTest, RejectsOutOfRangeParamsAndKeepsOld) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointParams good;
+  good.strategy = AttitudeStrategy::FixedTilt;
+  good.tilt_angle = deg2rad(10.f);
+  ASSERT_TRUE(gen.setParams(good).ok);
+  AttitudeSetpointParams bad = good;
+  bad.tilt_angle = deg2rad(95.f);
+  const Result r = gen.setParams(bad);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(std::string(r.message).find("FA_TILT_ANG"), std::string::npos);
+  bad = good;
+  bad.strategy = static_cast<AttitudeStrategy>(9);
+  EXPECT_FALSE(gen.setParams(bad).ok);
+  bad = good;
+  bad.switch_rate = std::nanf("");
+  EXPECT_FALSE(gen.setParams(bad).ok);
+  bad = good;
+  bad.roll = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(gen.setParams(bad).ok);
+  EXPECT_EQ(gen.params().strategy, AttitudeStrategy::FixedTilt);
+  EXPECT_FLOAT_EQ(gen.params().tilt_angle, deg2rad(10.f));
+}
+
+TEST(AttitudeSetpointGeneratorTest, InvalidInputHoldsLastSetpoint) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.1f, 0.f, -0.5f);
+  in.dt = 0.004f;
+  const AttitudeSetpoint good = gen.update(in);
+  const float nan = std::nanf("");
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < 5; ++k) {
+    AttitudeSetpointInput bad = in;
+    if (k == 0) bad.thrust_ned.x() = nan;
+    if (k == 1) bad.yaw = inf;
+    if (k == 2) bad.q_current = Quat(nan, 0.f, 0.f, 0.f);
+    if (k == 3) bad.q_current = Quat(0.f, 0.f, 0.f, 0.f);
+    if (k == 4) bad.dt = nan;
+    const AttitudeSetpoint out = gen.update(bad);
+    EXPECT_TRUE(out.flags & kAttInputInvalid) << k;
+    EXPECT_TRUE(isFinite(out.q));
+    EXPECT_LT(angleBetween(out.q, good.q), 1e-6f);
+  }
+}
+
+TEST(AttitudeSetpointGeneratorTest, InvalidFirstInputIsLevelAtCurrentYaw) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(std::nanf(""), 0.f, -0.5f);
+  in.q_current = quatFromEuler(0.1f, 0.05f, 0.8f);
+  const AttitudeSetpoint out = gen.update(in);
+  EXPECT_TRUE(out.flags & kAttInputInvalid);
+  EXPECT_LT(angleBetween(out.q, quatFromYaw(0.8f)), 1e-5f);
+}
+
+TEST(AttitudeSetpointGeneratorTest, FullPoseNeedsAValidPose) {
+  AttitudeSetpointGenerator gen;
+  ASSERT_TRUE(gen.setParams(withStrategy(AttitudeStrategy::FullPose)).ok);
+  AttitudeSetpointInput in;
+  in.q_pose = quatFromEuler(0.2f, -0.1f, 0.4f);
+  EXPECT_LT(angleBetween(gen.update(in).q, in.q_pose), 1e-6f);
+  in.q_pose = Quat(std::nanf(""), 0.f, 0.f, 0.f);
+  EXPECT_TRUE(gen.update(in).flags & kAttInputInvalid);
+}
+
+TEST(AttitudeSetpointGeneratorTest, CaptureTiltReproducesMeasuredAttitude) {
+  AttitudeSetpointGenerator gen;
+  const Quat measured = quatFromEuler(deg2rad(4.f), deg2rad(-6.f), deg2rad(35.f));
+  ASSERT_TRUE(gen.captureTilt(measured).ok);
+  const AttitudeSetpointParams p = gen.params();
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.f, 0.f, -0.5f);
+  in.yaw = deg2rad(35.f);
+  // Fixed-tilt with the captured values has the measured body z axis, at any yaw.
+  const Quat ft = steadyTarget(AttitudeStrategy::FixedTilt, in.thrust_ned, deg2rad(-70.f), nullptr, p);
+  EXPECT_LT(((ft * Vec3::UnitZ()) - (measured * Vec3::UnitZ())).norm(), 1e-5f);
+  // Fixed-attitude with the captured values at the measured yaw is the measured attitude.
+  const Quat fa = steadyTarget(AttitudeStrategy::FixedAttitude, in.thrust_ned, in.yaw, nullptr, p);
+  EXPECT_LT(angleBetween(fa, measured), 1e-5f);
+  EXPECT_FALSE(gen.captureTilt(Quat(std::nanf(""), 0.f, 0.f, 0.f)).ok);
+}
+
+TEST(AttitudeSetpointSwitching, StrategyChangeIsRateLimitedAndConverges) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointParams p = withStrategy(AttitudeStrategy::FullTilt);
+  p.switch_rate = deg2rad(30.f);
+  ASSERT_TRUE(gen.setParams(p).ok);
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.25f, -0.1f, -0.5f);  // full-tilt leans about 28 deg
+  in.yaw = 0.5f;
+  in.dt = 0.004f;
+  Quat prev = gen.update(in).q;
+  p.strategy = AttitudeStrategy::ZeroTilt;
+  ASSERT_TRUE(gen.setParams(p).ok);
+  const Quat goal = quatFromYaw(in.yaw);
+  int steps = 0;
+  for (; steps < 2000; ++steps) {
+    const AttitudeSetpoint out = gen.update(in);
+    EXPECT_LE(angleBetween(out.q, prev), p.switch_rate * in.dt + 1e-4f);
+    prev = out.q;
+    if (!(out.flags & kAttTransition)) {
+      break;
+    }
+  }
+  EXPECT_LT(angleBetween(prev, goal), 1e-4f);
+  // 28 deg at 30 deg/s is a bit under one second, i.e. about 235 steps of 4 ms.
+  const float start_angle = std::atan2(std::hypot(0.25f, 0.1f), 0.5f);
+  EXPECT_NEAR(steps * in.dt, start_angle / p.switch_rate, 0.02f);
+}
+
+TEST(AttitudeSetpointSwitching, ParameterChangeIsBumplessToo) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointParams p = withStrategy(AttitudeStrategy::FixedTilt);
+  p.tilt_angle = 0.f;
+  ASSERT_TRUE(gen.setParams(p).ok);
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.f, 0.f, -0.5f);
+  in.dt = 0.01f;
+  Quat prev = gen.update(in).q;
+  p.tilt_angle = deg2rad(20.f);
+  ASSERT_TRUE(gen.setParams(p).ok);
+  const AttitudeSetpoint first = gen.update(in);
+  EXPECT_TRUE(first.flags & kAttTransition);
+  EXPECT_NEAR(angleBetween(first.q, prev), p.switch_rate * in.dt, 1e-4f);
+}
+
+TEST(AttitudeSetpointSwitching, NoNaNWhenSwitchingWithZeroThrustOrOppositeAttitudes) {
+  AttitudeSetpointGenerator gen;
+  AttitudeSetpointParams p = withStrategy(AttitudeStrategy::FullTilt);
+  ASSERT_TRUE(gen.setParams(p).ok);
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.f, 0.f, 0.5f);  // inverted demand: full-tilt upside down
+  in.dt = 0.004f;
+  gen.update(in);
+  p.strategy = AttitudeStrategy::ZeroTilt;  // 180 deg away: the slerp axis is arbitrary
+  ASSERT_TRUE(gen.setParams(p).ok);
+  for (int i = 0; i < 2000; ++i) {
+    in.thrust_ned = (i % 2 == 0) ? Vec3::Zero() : Vec3(0.f, 0.f, 0.5f);
+    const AttitudeSetpoint out = gen.update(in);
+    ASSERT_TRUE(isFinite(out.q));
+    ASSERT_TRUE(isFinite(out.euler));
+  }
+  // Zero dt: no movement, still finite.
+  in.dt = 0.f;
+  EXPECT_TRUE(isFinite(gen.update(in).q));
+}

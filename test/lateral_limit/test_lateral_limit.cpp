@@ -1,0 +1,68 @@
+// LateralThrustLimit: constant mode, table interpolation, periodicity, clamping, bad input.
+#include <gtest/gtest.h>
+
+#include "fullact/lateral_limit/LateralThrustLimit.hpp"
+
+using namespace fullact;
+
+namespace {
+// Table value = 0.1 + 0.01 * i + 0.2 * normal: linear in both grid coordinates but across the wrap.
+LateralThrustLimit::Table rampTable() {
+  LateralThrustLimit::Table t{};
+  for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
+    for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
+      t[i][j] = 0.1f + 0.01f * i + 0.2f * j / (LateralThrustLimit::kNormalLevels - 1);
+    }
+  }
+  return t;
+}
+}  // namespace
+
+TEST(LateralThrustLimit, ConstantEverywhere) {
+  LateralThrustLimit l;
+  ASSERT_TRUE(l.setConstant(0.2f).ok);
+  EXPECT_FALSE(l.isTable());
+  EXPECT_FLOAT_EQ(l.maxLateral(1.f, 0.5f), 0.2f);
+  EXPECT_FLOAT_EQ(l.maxLateral(Vec2(0.f, 0.f), 0.9f), 0.2f);
+  EXPECT_FLOAT_EQ(l.minOverDirections(0.1f), 0.2f);
+}
+
+TEST(LateralThrustLimit, RejectsBadValuesAndKeepsOld) {
+  LateralThrustLimit l;
+  ASSERT_TRUE(l.setConstant(0.2f).ok);
+  EXPECT_FALSE(l.setConstant(-0.1f).ok);
+  EXPECT_FALSE(l.setConstant(std::nanf("")).ok);
+  LateralThrustLimit::Table t = rampTable();
+  t[3][4] = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(l.setTable(t).ok);
+  t[3][4] = -1.f;
+  EXPECT_FALSE(l.setTable(t).ok);
+  EXPECT_FALSE(l.isTable());
+  EXPECT_FLOAT_EQ(l.constant(), 0.2f);
+}
+
+TEST(LateralThrustLimit, InterpolatesBilinearlyAndWraps) {
+  LateralThrustLimit l;
+  ASSERT_TRUE(l.setTable(rampTable()).ok);
+  const float step = 2.f * kPi / LateralThrustLimit::kDirections;
+  const float dn = 1.f / (LateralThrustLimit::kNormalLevels - 1);
+  // On grid points.
+  EXPECT_NEAR(l.maxLateral(0.f, 0.f), 0.1f, 1e-6f);
+  EXPECT_NEAR(l.maxLateral(5 * step, 3 * dn), 0.1f + 0.05f + 0.2f * 3 * dn, 1e-5f);
+  // Half way in both directions.
+  EXPECT_NEAR(l.maxLateral(5.5f * step, 3.5f * dn), 0.1f + 0.055f + 0.2f * 3.5f * dn, 1e-5f);
+  // Periodic: -step/2 lies between the last entry and the first.
+  const float last = 0.1f + 0.01f * (LateralThrustLimit::kDirections - 1);
+  EXPECT_NEAR(l.maxLateral(-0.5f * step, 0.f), 0.5f * (last + 0.1f), 1e-5f);
+  EXPECT_NEAR(l.maxLateral(2.f * kPi + 5 * step, 0.f), l.maxLateral(5 * step, 0.f), 1e-5f);
+  // Normal thrust clamped into the table.
+  EXPECT_NEAR(l.maxLateral(0.f, -3.f), 0.1f, 1e-6f);
+  EXPECT_NEAR(l.maxLateral(0.f, 7.f), 0.3f, 1e-6f);
+  // Direction from a vector; a zero vector gets the minimum over directions.
+  EXPECT_NEAR(l.maxLateral(Vec2(0.f, 1.f), 0.f), l.maxLateral(kPi / 2.f, 0.f), 1e-6f);
+  EXPECT_NEAR(l.maxLateral(Vec2(0.f, 0.f), 0.f), 0.1f, 1e-6f);
+  EXPECT_NEAR(l.minOverDirections(1.f), 0.3f, 1e-6f);
+  // Non-finite queries are answered conservatively, never with NaN.
+  EXPECT_EQ(l.maxLateral(std::nanf(""), 0.5f), 0.f);
+  EXPECT_EQ(l.maxLateral(0.3f, std::nanf("")), 0.f);
+}
