@@ -241,10 +241,6 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
     have_last_ = true;
   }
 
-  out.euler = eulerFromQuat(out.q);
-  const Tilt t = tiltOf(out.q);
-  out.tilt = t.angle;
-  out.tilt_direction = t.direction;
   return out;
 }
 

@@ -20,6 +20,13 @@ Result LateralThrustLimit::setTable(const Table& table) {
     }
   }
   table_ = table;
+  for (int j = 0; j < kNormalLevels; ++j) {
+    float m = table_[0][static_cast<size_t>(j)];
+    for (const auto& row : table_) {
+      m = row[static_cast<size_t>(j)] < m ? row[static_cast<size_t>(j)] : m;
+    }
+    min_by_level_[static_cast<size_t>(j)] = m;
+  }
   is_table_ = true;
   return Result::success();
 }
@@ -42,7 +49,8 @@ float LateralThrustLimit::maxLateral(float direction, float normal) const {
     return 0.f;
   }
   const float step = 2.f * kPi / static_cast<float>(kDirections);
-  float d = std::fmod(direction, 2.f * kPi);
+  // atan2 results need only one wrap; fmod is for arbitrary angles.
+  float d = (direction >= -kPi && direction <= kPi) ? direction : std::fmod(direction, 2.f * kPi);
   if (d < 0.f) {
     d += 2.f * kPi;
   }
@@ -73,15 +81,15 @@ float LateralThrustLimit::minOverDirections(float normal) const {
   if (!is_table_) {
     return constant_;
   }
-  const float nj =
-      clampf(std::isfinite(normal) ? normal : 0.f, 0.f, kNormalMax) *
-      static_cast<float>(kNormalLevels - 1) / kNormalMax;
-  float m = interpolateNormal(0, nj);
-  for (int i = 1; i < kDirections; ++i) {
-    const float v = interpolateNormal(i, nj);
-    m = v < m ? v : m;
+  const float nj = clampf(std::isfinite(normal) ? normal : 0.f, 0.f, kNormalMax) *
+                   static_cast<float>(kNormalLevels - 1) / kNormalMax;
+  const int j0 = static_cast<int>(nj);
+  if (j0 >= kNormalLevels - 1) {
+    return min_by_level_[kNormalLevels - 1];
   }
-  return m;
+  const float f = nj - static_cast<float>(j0);
+  return min_by_level_[static_cast<size_t>(j0)] * (1.f - f) +
+         min_by_level_[static_cast<size_t>(j0 + 1)] * f;
 }
 
 }  // namespace fullact

@@ -14,8 +14,17 @@ float limitAt(const LateralThrustLimit* limit, const Vec3& body) {
   return limit == nullptr ? 0.f : limit->maxLateral(lateralOf(body), -body.z());
 }
 
-bool fits(const Vec3& body, float l_max) {
-  return lateralOf(body).norm() <= l_max * (1.f + kRelTol) + 1e-7f;
+bool fits(const Vec3& body, float l_max, float rel_tol = kRelTol) {
+  return lateralOf(body).norm() <= l_max * (1.f + rel_tol) + 1e-7f;
+}
+
+// A table limit is an interpolation of start-up LPs on a 5 deg grid: settling its fixed point closer
+// than 0.1 % buys nothing and costs table look-ups.
+constexpr float kTableRelTol = 1e-3f;
+
+// The same, looking the limit up only when there is lateral thrust to check.
+bool fitsLimit(const Vec3& body, const LateralThrustLimit* limit, float rel_tol = kRelTol) {
+  return lateralOf(body).squaredNorm() < 1e-14f || fits(body, limitAt(limit, body), rel_tol);
 }
 
 // Largest s in [0, 1] with |b + s d| <= l_max (b, d: lateral parts). The set of such s is the interval
@@ -50,34 +59,41 @@ bool upperScale(const Vec2& b, const Vec2& d, float l_max, float& s) {
 // base + s * delta with the largest s in [0, 1] whose lateral part fits the limit. Both methods reduce
 // to this: Method 1 keeps base = vertical part, Method 2 keeps base = hover thrust. A direction and
 // thrust dependent limit is re-evaluated at the candidate until it settles, then checked.
-Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* limit,
+// l_full: the limit already looked up for base + delta, the unbounded demand.
+Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* limit, float l_full,
                 uint16_t& flags, float& l_used) {
   const Vec2 b = lateralOf(base);
   const Vec2 d = lateralOf(delta);
   float s = 0.f;
-  bool ok = upperScale(b, d, limitAt(limit, base + delta), s);
-  if (limit != nullptr && limit->isTable()) {
-    for (int i = 0; i < 3 && ok; ++i) {
-      ok = upperScale(b, d, limitAt(limit, base + s * delta), s);
+  float l_max = l_full;
+  bool ok = upperScale(b, d, l_max, s);
+  if (limit != nullptr && limit->isTable() && ok) {
+    // The limit depends on where the candidate points: re-solve with the limit found there until the
+    // candidate fits (one or two passes, the table is smooth), else bisect toward the base.
+    bool settled = false;
+    for (int i = 0; i < 3 && ok && !settled; ++i) {
+      l_max = limitAt(limit, base + s * delta);
+      settled = fits(base + s * delta, l_max, kTableRelTol);
+      if (!settled) {
+        ok = upperScale(b, d, l_max, s);
+      }
     }
-    const bool base_fits = fits(base, limitAt(limit, base));
-    if (ok && !fits(base + s * delta, limitAt(limit, base + s * delta))) {
-      // Interpolation left the candidate a hair outside: bisect toward the feasible base.
-      ok = base_fits;
+    if (settled) {
+      l_used = l_max;
+      return base + s * delta;
+    }
+    if (!settled) {
+      ok = fitsLimit(base, limit);
       float lo = 0.f;
       for (int i = 0; i < 12 && ok; ++i) {
         const float mid = 0.5f * (lo + s);
-        if (fits(base + mid * delta, limitAt(limit, base + mid * delta))) {
-          lo = mid;
-        } else {
-          s = mid;
-        }
+        (fitsLimit(base + mid * delta, limit, kTableRelTol) ? lo : s) = mid;
       }
       s = lo;
-    } else if (!ok && base_fits) {
-      ok = true;
-      s = 0.f;
     }
+  } else if (limit != nullptr && limit->isTable() && fitsLimit(base, limit)) {
+    ok = true;  // no scale in (0, 1] fits, the base alone does
+    s = 0.f;
   }
   if (!ok) {
     // No scale keeps the method's promise: even the part it keeps (vertical thrust / hover) is
@@ -86,7 +102,7 @@ Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* l
     const float a = d.squaredNorm();
     s = a > 1e-12f ? clampf(-b.dot(d) / a, 0.f, 1.f) : 0.f;
     Vec3 v = base + s * delta;
-    const float l_max = limitAt(limit, v);
+    l_max = limitAt(limit, v);
     const float n = lateralOf(v).norm();
     const float k = n > l_max ? l_max / n : 1.f;
     v.x() *= k;
@@ -95,7 +111,7 @@ Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* l
     return v;
   }
   const Vec3 v = base + s * delta;
-  l_used = limitAt(limit, v);
+  l_used = (limit != nullptr && limit->isTable()) ? limitAt(limit, v) : l_max;  // rare paths only
   return v;
 }
 
@@ -148,14 +164,14 @@ ThrustSetpoint ThrustSetpointGenerator::compute(const ThrustSetpointParams& p,
   } else if (p.strategy == ThrustStrategy::KeepVertical) {
     // Method 1: F_ver^B keeps its lateral share, F_hor^B is scaled into what remains (F'_lmax).
     const Vec3 f_ver = r_bi.col(2) * thrust_ned.z();
-    out.thrust_body = boundedSum(f_ver, full - f_ver, limit, out.flags, l_max);
+    out.thrust_body = boundedSum(f_ver, full - f_ver, limit, l_max, out.flags, l_max);
     out.flags |= kThrLateralBounded;
   } else {
     // Method 2: hover thrust F_hov^B is the zero-acceleration baseline; F_des - F_hov is scaled as a
     // whole, so the direction of the commanded acceleration is kept. Below hover the same baseline is
     // used (the paper leaves this case open; docs/strategies.md explains the choice).
     const Vec3 f_hov = r_bi.col(2) * (-p.hover_thrust);
-    out.thrust_body = boundedSum(f_hov, full - f_hov, limit, out.flags, l_max);
+    out.thrust_body = boundedSum(f_hov, full - f_hov, limit, l_max, out.flags, l_max);
     out.flags |= kThrLateralBounded;
   }
   out.lateral = lateralOf(out.thrust_body).norm();

@@ -156,7 +156,7 @@ TEST(AttitudeSetpointEdges, UnderactuatedFallsBackToFullTilt) {
   const AttitudeSetpoint out = gen.update(in);
   EXPECT_EQ(out.strategy, AttitudeStrategy::FullTilt);
   EXPECT_TRUE(out.flags & kAttUnderactuated);
-  EXPECT_NEAR(out.tilt, std::atan(0.4f), 1e-6f);
+  EXPECT_NEAR(out.tilt().angle, std::atan(0.4f), 1e-6f);
 }
 
 // ---- properties over random inputs -------------------------------------------------------------
@@ -400,7 +400,7 @@ TEST(AttitudeSetpointSwitching, NoNaNWhenSwitchingWithZeroThrustOrOppositeAttitu
     in.thrust_ned = (i % 2 == 0) ? Vec3::Zero() : Vec3(0.f, 0.f, 0.5f);
     const AttitudeSetpoint out = gen.update(in);
     ASSERT_TRUE(isFinite(out.q));
-    ASSERT_TRUE(isFinite(out.euler));
+    ASSERT_TRUE(isFinite(out.euler()));
   }
   // Zero dt: no movement, still finite.
   in.dt = 0.f;

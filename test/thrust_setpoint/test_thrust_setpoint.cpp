@@ -237,7 +237,7 @@ TEST(ThrustSetpointProperties, TableLimitIsRespectedInItsDirection) {
           withStrategy(static_cast<ThrustStrategy>(t)), f, q, &lim);
       const Vec3& b = out.thrust_body;
       const float allowed = lim.maxLateral(Vec2(b.x(), b.y()), -b.z());
-      EXPECT_LE(lateralNorm(b), allowed * (1.f + 1e-4f) + 1e-6f) << "strategy " << t << " " << i;
+      EXPECT_LE(lateralNorm(b), allowed * (1.f + 1e-3f) + 1e-6f) << "strategy " << t << " " << i;
       if (t == 1 && !(out.flags & kThrBaselineInfeasible)) {
         EXPECT_NEAR((q * b).z(), f.z(), 1e-5f);
       }

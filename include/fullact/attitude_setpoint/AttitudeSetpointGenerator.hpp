@@ -53,13 +53,17 @@ enum AttitudeSetpointFlags : uint16_t {
   kAttMinTiltLateralOnly = 1u << 4,  // minimum-tilt demand fits the lateral limit: zero tilt
 };
 
+// The status angles are computed on demand: logging runs slower than the attitude loop, and the five
+// inverse trigonometric functions they take would cost more than the strategy itself.
 struct AttitudeSetpoint {
-  Quat q{Quat::Identity()};          // attitude setpoint, body -> NED
-  Vec3 euler{0.f, 0.f, 0.f};         // roll, pitch, yaw of q (ZYX), for logging
-  float tilt{0.f};                   // angle between the setpoint's z axis and down [rad]
-  float tilt_direction{0.f};         // direction in which its thrust axis leans [rad from North]
+  Quat q{Quat::Identity()};  // attitude setpoint, body -> NED
   AttitudeStrategy strategy{AttitudeStrategy::FullTilt};  // strategy in force
   uint16_t flags{0};
+
+  Vec3 euler() const { return eulerFromQuat(q); }  // roll, pitch, yaw (ZYX), for logging
+  // Angle between the setpoint's z axis and down, and the direction (rad from North toward East) in
+  // which its thrust axis leans.
+  Tilt tilt() const { return tiltOf(q); }
 };
 
 class AttitudeSetpointGenerator {

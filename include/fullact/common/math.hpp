@@ -88,10 +88,11 @@ struct Tilt {
 };
 inline Tilt tiltOfBodyZ(const Vec3& body_z) {
   Tilt t;
-  t.angle = std::acos(clampf(body_z.z() / body_z.norm(), -1.f, 1.f));
   const float hx = -body_z.x();
   const float hy = -body_z.y();
-  t.direction = (hx * hx + hy * hy > 1e-12f) ? std::atan2(hy, hx) : 0.f;
+  const float h2 = hx * hx + hy * hy;
+  t.angle = std::atan2(std::sqrt(h2), body_z.z());  // atan2, not acos: exact near zero tilt
+  t.direction = h2 > 1e-12f ? std::atan2(hy, hx) : 0.f;
   return t;
 }
 inline Tilt tiltOf(const Quat& q) { return tiltOfBodyZ(q * Vec3::UnitZ()); }

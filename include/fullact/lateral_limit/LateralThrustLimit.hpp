@@ -41,7 +41,8 @@ class LateralThrustLimit {
   // the smallest limit over all directions at that normal thrust, the conservative choice.
   float maxLateral(const Vec2& lateral, float normal) const;
 
-  // Smallest limit over all directions at the given normal thrust.
+  // Smallest limit over all directions at the given normal thrust (the table's per-level minimum,
+  // interpolated: never above the true minimum of the interpolated table).
   float minOverDirections(float normal) const;
 
  private:
@@ -50,6 +51,7 @@ class LateralThrustLimit {
   bool is_table_{false};
   float constant_{0.f};
   Table table_{};
+  std::array<float, kNormalLevels> min_by_level_{};
 };
 
 }  // namespace fullact

@@ -1,1 +1,3 @@
-# tests of boards/eval
+fullact_add_test(test_eval SOURCES test_eval.cpp LIBS fullact_eval_core)
+target_compile_definitions(test_eval PRIVATE FULLACT_EVAL_BIN="$<TARGET_FILE:fullact_eval>")
+add_dependencies(test_eval fullact_eval)

@@ -1,0 +1,104 @@
+// ns per call of each attitude strategy together with each thrust method (the paper's per-loop cost),
+// with the paper's constant lateral limit and with a direction/thrust dependent table.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <random>
+
+#include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
+#include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
+
+using namespace fullact;
+
+namespace {
+
+constexpr int kInputs = 1024;
+
+struct Inputs {
+  std::array<Vec3, kInputs> thrust;
+  std::array<float, kInputs> yaw;
+  std::array<Quat, kInputs> q;
+};
+
+const Inputs& inputs() {
+  static const Inputs in = [] {
+    Inputs v;
+    std::mt19937 g(7u);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    for (int i = 0; i < kInputs; ++i) {
+      v.thrust[i] = Vec3(0.4f * u(g), 0.4f * u(g), -0.5f - 0.3f * u(g));
+      v.yaw[i] = 3.f * u(g);
+      v.q[i] = quatFromEuler(0.2f * u(g), 0.2f * u(g), v.yaw[i]);
+    }
+    return v;
+  }();
+  return in;
+}
+
+LateralThrustLimit makeLimit(bool table) {
+  LateralThrustLimit l;
+  if (!table) {
+    l.setConstant(0.15f);
+    return l;
+  }
+  LateralThrustLimit::Table t{};
+  for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
+    for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
+      t[i][j] = 0.14f + 0.02f * std::cos(3.f * 2.f * kPi * i / LateralThrustLimit::kDirections) -
+                0.05f * j / (LateralThrustLimit::kNormalLevels - 1);
+    }
+  }
+  l.setTable(t);
+  return l;
+}
+
+void BM_Setpoint(benchmark::State& state) {
+  const auto att_mode = static_cast<AttitudeStrategy>(state.range(0));
+  const auto thr_mode = static_cast<ThrustStrategy>(state.range(1));
+  const LateralThrustLimit limit = makeLimit(state.range(2) != 0);
+  AttitudeSetpointParams ap;
+  ap.strategy = att_mode;
+  ap.tilt_angle = 0.13f;
+  ap.tilt_direction = 0.5f;
+  ap.roll = 0.05f;
+  ap.pitch = -0.04f;
+  ThrustSetpointParams tp;
+  tp.strategy = thr_mode;
+  AttitudeSetpointGenerator att;
+  ThrustSetpointGenerator thr;
+  att.setParams(ap);
+  thr.setParams(tp);
+  att.setLateralLimit(&limit);
+  thr.setLateralLimit(&limit);
+  const Inputs& in = inputs();
+  AttitudeSetpointInput a_in;
+  a_in.dt = 0.004f;
+  int i = 0;
+  for (auto _ : state) {
+    a_in.thrust_ned = in.thrust[i];
+    a_in.yaw = in.yaw[i];
+    a_in.q_current = in.q[i];
+    a_in.q_pose = in.q[i];
+    const AttitudeSetpoint a = att.update(a_in);
+    const ThrustSetpoint t = thr.update(a_in.thrust_ned, a.q, a_in.q_current);
+    benchmark::DoNotOptimize(a);
+    benchmark::DoNotOptimize(t);
+    i = (i + 1) & (kInputs - 1);
+  }
+  state.SetLabel(std::string(toString(att_mode)) + "+" + toString(thr_mode) +
+                 (state.range(2) ? " table" : " const"));
+}
+
+void Args(benchmark::internal::Benchmark* b) {
+  for (int table = 0; table < 2; ++table) {
+    for (int a = 0; a < kAttitudeStrategyCount; ++a) {
+      for (int t = 0; t < kThrustStrategyCount; ++t) {
+        b->Args({a, t, table});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Setpoint)->Apply(Args);

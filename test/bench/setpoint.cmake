@@ -1,0 +1,1 @@
+fullact_add_bench(setpoint SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_setpoint.cpp)
