@@ -1,0 +1,99 @@
+// fullact_sitl: flies a scenario against the rigid-body model, lockstep, and writes flight.csv,
+// flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default strategy.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "SitlRunner.hpp"
+
+namespace fs = std::filesystem;
+using namespace fullact::sitl;
+
+int main(int argc, char** argv) {
+  CLI::App app{"FullAct SITL: fly a scenario against the rigid-body multirotor model"};
+  std::string scenario_path =
+      std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/paper_waypoints.yaml";
+  std::string out_dir;
+  std::vector<std::string> sets;
+  uint64_t seed = 0;
+  std::string variant_label;
+  bool realtime = false;
+  bool quiet = false;
+  app.add_option("--scenario", scenario_path, "scenario file (YAML, docs/scenarios.md)");
+  app.add_option("--out", out_dir, "output directory (default out/sitl/<scenario>)");
+  app.add_option("--set", sets, "NAME=VALUE parameter override, after airframe and scenario");
+  auto* seed_opt = app.add_option("--seed", seed, "random seed, replaces the scenario's");
+  app.add_option("--variant", variant_label,
+                 "fly one of the scenario's variants by label, or 'all' for each in DIR/<label>");
+  app.add_flag("--realtime", realtime, "pace the simulation to the wall clock");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  CLI11_PARSE(app, argc, argv);
+
+  RunOptions opt;
+  opt.realtime = realtime;
+  opt.progress = !quiet;
+  if (seed_opt->count() > 0) {
+    opt.seed = seed;
+  }
+  for (const auto& s : sets) {
+    std::pair<std::string, double> kv;
+    std::string why;
+    if (!parseOverride(s, kv, why)) {
+      std::cerr << "fullact_sitl: " << why << "\n";
+      return 2;
+    }
+    opt.overrides.push_back(kv);
+  }
+
+  Scenario sc;
+  std::string error;
+  if (!loadScenario(scenario_path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) {
+    std::cerr << "fullact_sitl: " << error << "\n";
+    return 2;
+  }
+  if (out_dir.empty()) {
+    out_dir = (fs::path("out") / "sitl" / sc.name).string();
+  }
+
+  std::vector<const ScenarioVariant*> runs;
+  if (variant_label.empty()) {
+    runs.push_back(nullptr);
+  } else if (variant_label == "all") {
+    for (const auto& v : sc.variants) {
+      runs.push_back(&v);
+    }
+    if (runs.empty()) {
+      std::cerr << "fullact_sitl: " << sc.path << " has no variants\n";
+      return 2;
+    }
+  } else {
+    for (const auto& v : sc.variants) {
+      if (v.label == variant_label) {
+        runs.push_back(&v);
+      }
+    }
+    if (runs.empty()) {
+      std::cerr << "fullact_sitl: no variant '" << variant_label << "' in " << sc.path << "\n";
+      return 2;
+    }
+  }
+
+  int failures = 0;
+  for (const ScenarioVariant* v : runs) {
+    opt.out_dir = (runs.size() > 1) ? (fs::path(out_dir) / v->label).string() : out_dir;
+    const RunResult r = runScenario(sc, v, opt);
+    if (!r.ok) {
+      std::cerr << "fullact_sitl: " << r.error << "\n";
+      ++failures;
+      continue;
+    }
+    const Summary& s = r.summary;
+    std::printf("%s%s: max tilt %.2f deg, max |roll| %.2f deg, max |pitch| %.2f deg, rms pos err "
+                "%.3f m, %.1f s simulated in %.2f s -> %s\n",
+                sc.name.c_str(), r.label.empty() ? "" : (" [" + r.label + "]").c_str(),
+                s.maxTiltDeg(), s.maxAbsRollDeg(), s.maxAbsPitchDeg(), s.rmsPosErr(), s.simTimeS(),
+                s.toJson()["wall_time_s"].get<double>(), opt.out_dir.c_str());
+  }
+  return failures == 0 ? 0 : 1;
+}
