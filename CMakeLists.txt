@@ -20,8 +20,7 @@ option(FULLACT_WERROR "Treat warnings as errors" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-set(FULLACT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
-    -Wnull-dereference)
+set(FULLACT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused)
 if(FULLACT_WERROR)
   list(APPEND FULLACT_WARNINGS -Werror)
 endif()

@@ -1,1 +1,1 @@
-# sources of the attitude_control module
+target_sources(fullact PRIVATE AttitudeControl.cpp)

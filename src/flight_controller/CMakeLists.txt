@@ -1,1 +1,1 @@
-# sources of the flight_controller module
+target_sources(fullact PRIVATE FlightController.cpp)

@@ -1,1 +1,1 @@
-# sources of the parameters module
+target_sources(fullact PRIVATE Parameters.cpp)

@@ -1,1 +1,1 @@
-# sources of the position_control module
+target_sources(fullact PRIVATE PositionControl.cpp)

@@ -1,1 +1,1 @@
-# sources of the rate_control module
+target_sources(fullact PRIVATE RateControl.cpp)

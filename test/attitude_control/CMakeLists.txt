@@ -1,1 +1,1 @@
-# tests of the attitude_control module
+fullact_add_test(test_attitude_control SOURCES test_attitude_control.cpp LABELS control)

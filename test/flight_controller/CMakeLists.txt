@@ -1,1 +1,3 @@
 # tests of the flight_controller module
+fullact_add_test(test_flight_controller SOURCES test_flight_controller.cpp LABELS control)
+fullact_add_test(test_flight_controller_heap SOURCES test_heap_free.cpp LABELS control no_sanitize)

@@ -1,1 +1,2 @@
 # tests of the position_control module
+fullact_add_test(test_position_control SOURCES test_position_control.cpp LABELS control)

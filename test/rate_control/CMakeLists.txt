@@ -1,1 +1,1 @@
-# tests of the rate_control module
+fullact_add_test(test_rate_control SOURCES test_rate_control.cpp LABELS control)

@@ -277,7 +277,7 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   const uint64_t steps = static_cast<uint64_t>(std::llround(sc.duration_s / dt));
   const uint64_t log_every =
       std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (sc.log_rate_hz * dt))));
-  const uint64_t progress_every = static_cast<uint64_t>(std::llround(5.0 / dt));
+  auto last_progress = wall_start;
   size_t wp = 0;
   double wp_started = -1.0;  // time the current waypoint became the setpoint
   double wp_reached = -1.0;  // time it was reached
@@ -387,6 +387,9 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
       s.wind = toArr(sim.windVelocity());
       s.contact_force = toArr(sim.forces().contact_force);
       res.summary.add(s);
+      if (opt.on_sample) {
+        opt.on_sample(s);
+      }
       if (write_files && !log.write(s, why)) {
         res.error = why;
         return res;
@@ -398,7 +401,10 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
     }
     sim.step(u);
 
-    if (opt.progress && k > 0 && k % progress_every == 0 && sc.duration_s > 20.0) {
+    // Progress only for runs long in wall time (realtime, or very long scenarios): every 2 s.
+    if (opt.progress && k % 1000 == 0 &&
+        std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(2)) {
+      last_progress = std::chrono::steady_clock::now();
       std::fprintf(stderr, "  %s%s t = %.0f / %.0f s\n", sc.name.c_str(),
                    res.label.empty() ? "" : (" [" + res.label + "]").c_str(), t, sc.duration_s);
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,6 +23,8 @@ struct RunOptions {
   bool realtime{false};          // pace simulated time to the wall clock
   bool progress{false};          // progress lines on stderr for long runs
   std::string default_airframe;  // used when the scenario names none
+  // Called with every logged sample (closed-loop tests assert on the time series).
+  std::function<void(const LogSample&)> on_sample;
 };
 
 struct RunResult {

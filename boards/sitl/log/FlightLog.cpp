@@ -1,0 +1,415 @@
+#include "log/FlightLog.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <functional>
+
+namespace fullact::sitl {
+
+namespace {
+
+enum class ColKind { Real, Int };
+
+struct Column {
+  std::string name;
+  ColKind kind;
+  std::function<double(const LogSample&)> get;
+};
+
+template <size_t N>
+void addVec(std::vector<Column>& cols, const std::array<const char*, N>& names,
+            std::array<double, N> LogSample::*member) {
+  for (size_t i = 0; i < N; ++i) {
+    cols.push_back(
+        {names[i], ColKind::Real, [member, i](const LogSample& s) { return (s.*member)[i]; }});
+  }
+}
+
+// The single definition of the CSV layout: header and rows are both generated from it.
+const std::vector<Column>& columns() {
+  static const std::vector<Column> cols = [] {
+    std::vector<Column> c;
+    c.push_back({"time_us", ColKind::Int,
+                 [](const LogSample& s) { return static_cast<double>(s.time_us); }});
+    c.push_back({"t_s", ColKind::Real,
+                 [](const LogSample& s) { return static_cast<double>(s.time_us) * 1e-6; }});
+    c.push_back({"flying", ColKind::Int, [](const LogSample& s) { return s.flying ? 1.0 : 0.0; }});
+    addVec<3>(c, {"x", "y", "z"}, &LogSample::position);
+    addVec<3>(c, {"vx", "vy", "vz"}, &LogSample::velocity);
+    addVec<4>(c, {"qw", "qx", "qy", "qz"}, &LogSample::q);
+    c.push_back({"roll", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[0]; }});
+    c.push_back({"pitch", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[1]; }});
+    c.push_back({"yaw", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[2]; }});
+    addVec<3>(c, {"rollspeed", "pitchspeed", "yawspeed"}, &LogSample::rates);
+    addVec<4>(c, {"qd_w", "qd_x", "qd_y", "qd_z"}, &LogSample::q_sp);
+    c.push_back({"roll_sp", ColKind::Real, [](const LogSample& s) { return s.roll_sp; }});
+    c.push_back({"pitch_sp", ColKind::Real, [](const LogSample& s) { return s.pitch_sp; }});
+    c.push_back({"yaw_sp", ColKind::Real, [](const LogSample& s) { return s.yaw_sp; }});
+    addVec<3>(c, {"thrust_sp_x", "thrust_sp_y", "thrust_sp_z"}, &LogSample::thrust_sp_body);
+    addVec<3>(c, {"torque_sp_x", "torque_sp_y", "torque_sp_z"}, &LogSample::torque_sp);
+    c.push_back({"motor_count", ColKind::Int,
+                 [](const LogSample& s) { return static_cast<double>(s.motor_count); }});
+    for (int i = 0; i < LogSample::kMaxMotors; ++i) {
+      c.push_back({"motor_" + std::to_string(i), ColKind::Real, [i](const LogSample& s) {
+                     return i < s.motor_count ? s.motors[static_cast<size_t>(i)] : LogSample::kNaN;
+                   }});
+    }
+    c.push_back({"att_mode", ColKind::Int,
+                 [](const LogSample& s) { return static_cast<double>(s.att_strategy); }});
+    c.push_back({"thr_mode", ColKind::Int,
+                 [](const LogSample& s) { return static_cast<double>(s.thr_strategy); }});
+    c.push_back({"tilt", ColKind::Real, [](const LogSample& s) { return s.tilt; }});
+    c.push_back({"tilt_dir", ColKind::Real, [](const LogSample& s) { return s.tilt_dir; }});
+    c.push_back({"tilt_sp", ColKind::Real, [](const LogSample& s) { return s.tilt_sp; }});
+    c.push_back({"lat_bounded", ColKind::Int,
+                 [](const LogSample& s) { return s.lat_bounded ? 1.0 : 0.0; }});
+    c.push_back(
+        {"saturated", ColKind::Int, [](const LogSample& s) { return s.saturated ? 1.0 : 0.0; }});
+    c.push_back({"lat_thrust", ColKind::Real, [](const LogSample& s) { return s.lat_thrust; }});
+    addVec<3>(c, {"f_des_x", "f_des_y", "f_des_z"}, &LogSample::f_des);
+    addVec<3>(c, {"pos_sp_x", "pos_sp_y", "pos_sp_z"}, &LogSample::pos_sp);
+    c.push_back({"pos_sp_yaw", ColKind::Real, [](const LogSample& s) { return s.pos_sp_yaw; }});
+    c.push_back({"wp_index", ColKind::Int,
+                 [](const LogSample& s) { return static_cast<double>(s.waypoint_index); }});
+    addVec<3>(c, {"wind_x", "wind_y", "wind_z"}, &LogSample::wind);
+    addVec<3>(c, {"contact_fx", "contact_fy", "contact_fz"}, &LogSample::contact_force);
+    return c;
+  }();
+  return cols;
+}
+
+// Fixed formatting so that the same numbers always give the same bytes: NaN's sign is dropped.
+void appendNumber(std::string& out, double v, ColKind kind) {
+  char buf[40];
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+    return;
+  }
+  if (kind == ColKind::Int) {
+    std::snprintf(buf, sizeof buf, "%" PRId64, static_cast<int64_t>(v));
+  } else {
+    std::snprintf(buf, sizeof buf, "%.9g", v == 0.0 ? 0.0 : v);  // no "-0"
+  }
+  out += buf;
+}
+
+UlogField f32(const char* name, int n = 0) { return {UlogType::Float, name, n}; }
+UlogField u64(const char* name) { return {UlogType::UInt64, name, 0}; }
+UlogField boolean(const char* name) { return {UlogType::Bool, name, 0}; }
+UlogField u8(const char* name) { return {UlogType::UInt8, name, 0}; }
+UlogField i32(const char* name) { return {UlogType::Int32, name, 0}; }
+UlogField u16(const char* name) { return {UlogType::UInt16, name, 0}; }
+
+template <size_t N>
+void putArray(UlogRow& row, const std::array<double, N>& a) {
+  for (double v : a) {
+    row.f32(static_cast<float>(v));
+  }
+}
+
+}  // namespace
+
+// msg_ids of the subscriptions, in the order they were added.
+struct FlightLog::Topics {
+  int local_position{-1};
+  int attitude{-1};
+  int angular_velocity{-1};
+  int attitude_setpoint{-1};
+  int thrust_setpoint{-1};
+  int torque_setpoint{-1};
+  int motors{-1};
+  int position_setpoint{-1};
+  int status{-1};
+  int sim{-1};
+};
+
+FlightLog::FlightLog() = default;
+FlightLog::~FlightLog() {
+  std::string ignored;
+  if (open_) {
+    close(ignored);
+  }
+}
+
+std::vector<std::string> FlightLog::csvColumns() {
+  std::vector<std::string> names;
+  for (const Column& c : columns()) {
+    names.push_back(c.name);
+  }
+  return names;
+}
+
+std::string FlightLog::csvRow(const LogSample& sample) {
+  std::string row;
+  row.reserve(1024);
+  bool first = true;
+  for (const Column& c : columns()) {
+    if (!first) {
+      row += ',';
+    }
+    first = false;
+    appendNumber(row, c.get(sample), c.kind);
+  }
+  return row;
+}
+
+bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
+  if (open_) {
+    error = "flight log already open";
+    return false;
+  }
+  samples_ = 0;
+  last_time_us_ = 0;
+  has_csv_ = !options.csv_path.empty();
+  if (has_csv_) {
+    csv_.open(options.csv_path, std::ios::binary | std::ios::trunc);
+    if (!csv_) {
+      error = "cannot create " + options.csv_path;
+      return false;
+    }
+    const std::vector<std::string> names = csvColumns();
+    std::string header;
+    for (size_t i = 0; i < names.size(); ++i) {
+      header += (i ? "," : "") + names[i];
+    }
+    csv_ << header << '\n';
+  }
+
+  if (!options.ulog_path.empty() && !openUlog(options, error)) {
+    csv_.close();
+    ulog_file_.close();
+    ulog_.reset();
+    topics_.reset();
+    return false;
+  }
+  open_ = true;
+  return true;
+}
+
+bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
+  {
+    ulog_file_.open(options.ulog_path, std::ios::binary | std::ios::trunc);
+    if (!ulog_file_) {
+      error = "cannot create " + options.ulog_path;
+      return false;
+    }
+    ulog_ = std::make_unique<UlogWriter>(ulog_file_, options.start_time_us);
+    UlogWriter& w = *ulog_;
+    // Field names follow PX4's uORB messages (msg/*.msg) so PX4 tools find them; the FullAct topics
+    // follow the same style.
+    const std::vector<std::pair<std::string, std::vector<UlogField>>> formats = {
+        {"vehicle_local_position",
+         {u64("timestamp"), u64("timestamp_sample"), f32("x"), f32("y"), f32("z"), f32("vx"),
+          f32("vy"), f32("vz"), f32("heading"), boolean("xy_valid"), boolean("z_valid"),
+          boolean("v_xy_valid"), boolean("v_z_valid")}},
+        {"vehicle_attitude", {u64("timestamp"), u64("timestamp_sample"), f32("q", 4)}},
+        {"vehicle_angular_velocity", {u64("timestamp"), u64("timestamp_sample"), f32("xyz", 3)}},
+        {"vehicle_attitude_setpoint",
+         {u64("timestamp"), f32("roll_body"), f32("pitch_body"), f32("yaw_body"), f32("q_d", 4),
+          f32("thrust_body", 3)}},
+        {"vehicle_thrust_setpoint", {u64("timestamp"), u64("timestamp_sample"), f32("xyz", 3)}},
+        {"vehicle_torque_setpoint", {u64("timestamp"), u64("timestamp_sample"), f32("xyz", 3)}},
+        {"actuator_motors",
+         {u64("timestamp"), u64("timestamp_sample"), f32("control", LogSample::kMaxMotors),
+          u16("reversible_flags")}},
+        {"vehicle_local_position_setpoint",
+         {u64("timestamp"), f32("x"), f32("y"), f32("z"), f32("yaw")}},
+        {"fullact_status",
+         {u64("timestamp"), f32("f_des", 3), f32("tilt"), f32("tilt_direction"),
+          f32("tilt_setpoint"), f32("lateral_thrust"), i32("waypoint_index"),
+          u8("attitude_strategy"), u8("thrust_strategy"), boolean("lateral_thrust_bounded"),
+          boolean("saturated")}},
+        {"fullact_sim", {u64("timestamp"), f32("wind", 3), f32("contact_force", 3)}},
+    };
+    for (const auto& f : formats) {
+      if (!w.addFormat(f.first, f.second, error)) {
+        return false;
+      }
+    }
+    bool has_sys_name = false;
+    bool has_ver_hw = false;
+    for (const auto& kv : options.info) {
+      has_sys_name = has_sys_name || kv.first == "sys_name";
+      has_ver_hw = has_ver_hw || kv.first == "ver_hw";
+      if (!w.addInfo(kv.first, kv.second, error)) {
+        return false;
+      }
+    }
+    if (!has_sys_name && !w.addInfo("sys_name", std::string("FullAct SITL"), error)) {
+      return false;
+    }
+    if (!has_ver_hw && !w.addInfo("ver_hw", std::string("SITL"), error)) {
+      return false;
+    }
+    for (const LogParam& p : options.parameters) {
+      const bool ok = p.is_int ? w.addParameter(p.name, static_cast<int32_t>(p.value), error)
+                               : w.addParameter(p.name, static_cast<float>(p.value), error);
+      if (!ok) {
+        return false;
+      }
+    }
+    topics_ = std::make_unique<Topics>();
+    Topics& t = *topics_;
+    int* ids[] = {&t.local_position,   &t.attitude,
+                  &t.angular_velocity, &t.attitude_setpoint,
+                  &t.thrust_setpoint,  &t.torque_setpoint,
+                  &t.motors,           &t.position_setpoint,
+                  &t.status,           &t.sim};
+    for (size_t i = 0; i < formats.size(); ++i) {
+      *ids[i] = w.addSubscription(formats[i].first, 0, error);
+      if (*ids[i] < 0) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
+  UlogWriter& w = *ulog_;
+  const Topics& t = *topics_;
+  const uint64_t ts = s.time_us;
+  UlogRow r;
+
+  r.u64(ts).u64(ts);
+  putArray(r, s.position);
+  putArray(r, s.velocity);
+  r.f32(static_cast<float>(eulerZYX(s.q)[2]));
+  r.boolean(true).boolean(true).boolean(true).boolean(true);  // truth: always valid
+  if (!w.writeData(t.local_position, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).u64(ts);
+  putArray(r, s.q);
+  if (!w.writeData(t.attitude, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).u64(ts);
+  putArray(r, s.rates);
+  if (!w.writeData(t.angular_velocity, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).f32(static_cast<float>(s.roll_sp)).f32(static_cast<float>(s.pitch_sp));
+  r.f32(static_cast<float>(s.yaw_sp));
+  putArray(r, s.q_sp);
+  putArray(r, s.thrust_sp_body);
+  if (!w.writeData(t.attitude_setpoint, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).u64(ts);
+  putArray(r, s.thrust_sp_body);
+  if (!w.writeData(t.thrust_setpoint, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).u64(ts);
+  putArray(r, s.torque_sp);
+  if (!w.writeData(t.torque_setpoint, r, error)) return false;
+
+  r.clear();
+  r.u64(ts).u64(ts);
+  for (int i = 0; i < LogSample::kMaxMotors; ++i) {
+    r.f32(i < s.motor_count ? static_cast<float>(s.motors[static_cast<size_t>(i)])
+                            : std::numeric_limits<float>::quiet_NaN());
+  }
+  r.u16(0);
+  if (!w.writeData(t.motors, r, error)) return false;
+
+  r.clear();
+  r.u64(ts);
+  putArray(r, s.pos_sp);
+  r.f32(static_cast<float>(s.pos_sp_yaw));
+  if (!w.writeData(t.position_setpoint, r, error)) return false;
+
+  r.clear();
+  r.u64(ts);
+  putArray(r, s.f_des);
+  r.f32(static_cast<float>(s.tilt)).f32(static_cast<float>(s.tilt_dir));
+  r.f32(static_cast<float>(s.tilt_sp)).f32(static_cast<float>(s.lat_thrust));
+  r.i32(s.waypoint_index);
+  r.u8(static_cast<uint8_t>(s.att_strategy)).u8(static_cast<uint8_t>(s.thr_strategy));
+  r.boolean(s.lat_bounded).boolean(s.saturated);
+  if (!w.writeData(t.status, r, error)) return false;
+
+  r.clear();
+  r.u64(ts);
+  putArray(r, s.wind);
+  putArray(r, s.contact_force);
+  return w.writeData(t.sim, r, error);
+}
+
+bool FlightLog::write(const LogSample& sample, std::string& error) {
+  if (!open_) {
+    error = "flight log not open";
+    return false;
+  }
+  if (samples_ > 0 && sample.time_us < last_time_us_) {
+    error = "flight log: sample time " + std::to_string(sample.time_us) +
+            " us before the previous " + std::to_string(last_time_us_) + " us";
+    return false;
+  }
+  if (sample.motor_count < 0 || sample.motor_count > LogSample::kMaxMotors) {
+    error = "flight log: motor_count " + std::to_string(sample.motor_count) + " outside [0, 12]";
+    return false;
+  }
+  if (has_csv_) {
+    csv_ << csvRow(sample) << '\n';
+  }
+  if (ulog_ && !writeUlog(sample, error)) {
+    return false;
+  }
+  last_time_us_ = sample.time_us;
+  ++samples_;
+  return true;
+}
+
+bool FlightLog::parameterChanged(const LogParam& p, std::string& error) {
+  if (!open_) {
+    error = "flight log not open";
+    return false;
+  }
+  if (!ulog_) {
+    return true;
+  }
+  return p.is_int ? ulog_->addParameter(p.name, static_cast<int32_t>(p.value), error)
+                  : ulog_->addParameter(p.name, static_cast<float>(p.value), error);
+}
+
+bool FlightLog::message(UlogLevel level, uint64_t time_us, const std::string& text,
+                        std::string& error) {
+  if (!open_) {
+    error = "flight log not open";
+    return false;
+  }
+  return !ulog_ || ulog_->writeLoggedString(level, time_us, text, error);
+}
+
+bool FlightLog::close(std::string& error) {
+  if (!open_) {
+    error = "flight log not open";
+    return false;
+  }
+  open_ = false;
+  bool ok = true;
+  if (has_csv_) {
+    csv_.flush();
+    ok = ok && csv_.good();
+    csv_.close();
+  }
+  if (ulog_) {
+    ulog_file_.flush();
+    ok = ok && ulog_file_.good();
+    ulog_file_.close();
+    ulog_.reset();
+    topics_.reset();
+  }
+  if (!ok) {
+    error = "flight log: write failed (disk full?)";
+  }
+  return ok;
+}
+
+}  // namespace fullact::sitl

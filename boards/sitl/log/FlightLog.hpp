@@ -1,0 +1,77 @@
+// Flight log of one SITL run: one LogSample per log tick goes to a CSV time series and to a ULog
+// file with PX4 topic names (docs/logs.md lists columns, topics and fields).
+//
+// Both outputs are byte-deterministic: fixed column order, numbers printed with "%.9g", NaN always
+// as "nan"; the ULog holds only what the samples and options carry.
+#pragma once
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "log/LogSample.hpp"
+#include "log/UlogWriter.hpp"
+
+namespace fullact::sitl {
+
+// A parameter value for the log: PX4 stores INT32 and FLOAT parameters.
+struct LogParam {
+  std::string name;
+  bool is_int{false};
+  double value{0};
+};
+
+struct FlightLogOptions {
+  std::string csv_path;       // empty: no CSV
+  std::string ulog_path;      // empty: no ULog
+  uint64_t start_time_us{0};  // ULog header timestamp
+  // ULog info messages (string values), e.g. {"sys_name", "FullAct SITL"}. sys_name and ver_hw
+  // get defaults ("FullAct SITL", "SITL") when absent, as Flight Review expects them.
+  std::vector<std::pair<std::string, std::string>> info;
+  std::vector<LogParam> parameters;  // the initial parameter set
+};
+
+class FlightLog {
+ public:
+  FlightLog();
+  ~FlightLog();
+  FlightLog(const FlightLog&) = delete;
+  FlightLog& operator=(const FlightLog&) = delete;
+
+  // Creates the files and writes the CSV header and the ULog definitions.
+  bool open(const FlightLogOptions& options, std::string& error);
+  // Appends one sample to both outputs. Samples must come in non-decreasing time.
+  bool write(const LogSample& sample, std::string& error);
+  // A parameter changed mid-flight: a 'P' message in the ULog data section (CSV unaffected).
+  bool parameterChanged(const LogParam& param, std::string& error);
+  // A logged string ("waypoint 1 reached", "FA_ATT_MODE -> 2") at simulated time `time_us`.
+  bool message(UlogLevel level, uint64_t time_us, const std::string& text, std::string& error);
+  // Flushes and closes; reports a write failure of either file.
+  bool close(std::string& error);
+
+  bool isOpen() const { return open_; }
+  size_t sampleCount() const { return samples_; }
+
+  // CSV column names in file order.
+  static std::vector<std::string> csvColumns();
+  // The CSV row of a sample, without the line end (exposed for tests and the runner's own use).
+  static std::string csvRow(const LogSample& sample);
+
+ private:
+  struct Topics;
+  bool openUlog(const FlightLogOptions& options, std::string& error);
+  bool writeUlog(const LogSample& s, std::string& error);
+
+  std::ofstream csv_;
+  std::ofstream ulog_file_;
+  std::unique_ptr<UlogWriter> ulog_;
+  std::unique_ptr<Topics> topics_;
+  bool open_{false};
+  bool has_csv_{false};
+  size_t samples_{0};
+  uint64_t last_time_us_{0};
+};
+
+}  // namespace fullact::sitl

@@ -1,0 +1,70 @@
+// Summary of one SITL run, written as summary.json (keys in docs/logs.md).
+//
+// Angles are those of the simulated vehicle (LogSample::q), not of the setpoint; angles, errors,
+// lateral thrust and saturation are counted over the samples with `flying` set (takeoff to the
+// end). any_nonfinite, final_pos and sim_time_s cover every sample.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "log/LogSample.hpp"
+
+namespace fullact::sitl {
+
+class Summary {
+ public:
+  // Number of waypoints of the scenario: waypoint_reached_s has that many entries (null = not
+  // reached).
+  void setWaypointCount(size_t n);
+  // The runner's event: waypoint `index` accepted at simulated time `t_s` (first report counts).
+  // Returns false when the index is out of range.
+  bool waypointReached(size_t index, double t_s);
+  void add(const LogSample& s);
+  void setWallTime(double wall_time_s) { wall_time_s_ = wall_time_s; }
+
+  // Keys in a fixed order; NaN values (nothing flown) appear as null. `extra` keys are appended
+  // after the standard ones (e.g. scenario name, seed, strategy).
+  nlohmann::ordered_json toJson(
+      const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
+  bool writeFile(const std::string& path, std::string& error,
+                 const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
+
+  // Accessors for tests and the runner's pass/fail checks.
+  double maxTiltDeg() const { return max_tilt_deg_; }
+  double maxAbsRollDeg() const { return max_roll_deg_; }
+  double maxAbsPitchDeg() const { return max_pitch_deg_; }
+  double rmsPosErr() const;
+  double saturationFraction() const;
+  double maxLateralThrust() const { return max_lat_; }
+  bool anyNonfinite() const { return any_nonfinite_; }
+  double simTimeS() const { return sim_time_s_; }
+  const std::vector<std::optional<double>>& waypointReachedS() const { return reached_; }
+  size_t flyingSamples() const { return flying_; }
+  std::optional<double> takeoffS() const { return takeoff_s_; }
+
+ private:
+  std::vector<std::optional<double>> reached_;
+  size_t samples_{0};
+  size_t flying_{0};
+  size_t saturated_{0};
+  size_t err_count_{0};
+  double err_sq_sum_{0};
+  double max_tilt_deg_{0};
+  double max_roll_deg_{0};
+  double max_pitch_deg_{0};
+  double max_lat_{0};
+  bool any_nonfinite_{false};
+  double sim_time_s_{0};
+  double wall_time_s_{0};
+  std::array<double, 3> final_pos_{LogSample::kNaN, LogSample::kNaN, LogSample::kNaN};
+  std::optional<double> takeoff_s_;
+};
+
+// True when every number in the sample is finite, except the fields where NaN has a meaning
+// (position setpoint components: not controlled; motors past motor_count: unused).
+bool sampleFinite(const LogSample& s);
+
+}  // namespace fullact::sitl

@@ -1,0 +1,427 @@
+#include "fullact_sim/Simulator.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fullact::sim {
+
+namespace {
+
+constexpr uint64_t kTurbulenceStream = 0;
+constexpr uint64_t kNoiseStream = 1;
+// Below this sliding speed Coulomb friction is smoothed into a steep viscous law (no stick state
+// machine). The slope is also capped by the time step so the explicit integrator stays stable.
+constexpr double kFrictionSlip = 1.0e-3;  // m/s
+
+bool finite(double v) { return std::isfinite(v); }
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// ESC: the commanded speed w_max sqrt(u) makes the steady thrust kf w^2 = CT u, the controller's
+// linear model. Any nonzero command spins at least at w_min; zero or garbage stops the rotor.
+double commandedSpeed(const RotorDesc& r, double u) {
+  if (!std::isfinite(u) || u == 0.0) {
+    return 0.0;
+  }
+  u = std::clamp(u, r.bidirectional ? -1.0 : 0.0, 1.0);
+  if (u == 0.0) {
+    return 0.0;
+  }
+  const double w = std::max(r.w_max * std::sqrt(std::fabs(u)), r.w_min);
+  return u < 0.0 ? -w : w;
+}
+
+double yawOf(const Quat& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+State addScaled(const State& s, double h, const Vec3& dp, const Vec3& dv, const Eigen::Vector4d& dq,
+                const Vec3& dw) {
+  State r;
+  r.position = s.position + h * dp;
+  r.velocity = s.velocity + h * dv;
+  r.attitude = Quat(s.attitude.w() + h * dq(0), s.attitude.x() + h * dq(1),
+                    s.attitude.y() + h * dq(2), s.attitude.z() + h * dq(3));
+  r.rates = s.rates + h * dw;
+  return r;
+}
+
+}  // namespace
+
+std::string Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& env, double dt) {
+  std::string err = checkVehicle(vehicle);
+  if (!err.empty()) {
+    return err;
+  }
+  if (!finite(dt) || dt <= 0.0 || dt > 0.02) {
+    return "time step must lie in (0, 0.02] s";
+  }
+  if (!finite(env.gravity)) {
+    return "gravity must be finite";
+  }
+  const DrydenTurbulence& t = env.wind.turbulence;
+  if (!finite(env.wind.steady)) {
+    return "steady wind must be finite";
+  }
+  if (!finite(t.sigma) || (t.sigma.array() < 0.0).any()) {
+    return "turbulence intensities must be finite and >= 0";
+  }
+  if (!finite(t.length) || (t.length.array() <= 0.0).any()) {
+    return "turbulence scale lengths must be positive";
+  }
+  if (!finite(t.airspeed)) {
+    return "turbulence airspeed must be finite";
+  }
+  for (size_t i = 0; i < env.wind.gusts.size(); ++i) {
+    const Gust& g = env.wind.gusts[i];
+    if (!finite(g.start) || !finite(g.duration) || g.duration <= 0.0 || !finite(g.peak)) {
+      return "gust " + std::to_string(i) + ": start, duration > 0 and peak must be finite";
+    }
+  }
+  if (!finite(env.ground.height)) {
+    return "ground height must be finite";
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
+  const double inv_meff = 1.0 / vehicle.mass +
+                          vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+  for (size_t i = 0; i < env.walls.size(); ++i) {
+    const Wall& w = env.walls[i];
+    const std::string name = "wall " + std::to_string(i) + ": ";
+    if (!finite(w.point) || !finite(w.normal) || std::fabs(w.normal.norm() - 1.0) > 1e-6 ||
+        std::fabs(w.normal.z()) > 1e-9) {
+      return name + "needs a finite point and a horizontal unit normal";
+    }
+    if (!finite(w.stiffness) || w.stiffness < 0.0 || !finite(w.damping) || w.damping < 0.0 ||
+        !finite(w.friction) || w.friction < 0.0) {
+      return name + "stiffness, damping and friction must be >= 0";
+    }
+    if (std::sqrt(w.stiffness * inv_meff) * dt > 1.0 || w.damping * inv_meff * dt > 1.0) {
+      return name + "too stiff or too damped for the time step (reduce k, c or dt)";
+    }
+  }
+  for (size_t i = 0; i < env.wrenches.size(); ++i) {
+    const WrenchInjection& w = env.wrenches[i];
+    if (!finite(w.start) || !finite(w.end) || w.end < w.start || !finite(w.force) ||
+        !finite(w.torque)) {
+      return "wrench " + std::to_string(i) + ": needs finite values and end >= start";
+    }
+  }
+  for (size_t i = 0; i < env.failures.size(); ++i) {
+    const RotorFailure& f = env.failures[i];
+    if (f.rotor < 0 || f.rotor >= static_cast<int>(vehicle.rotors.size()) || !finite(f.time) ||
+        !finite(f.efficiency) || f.efficiency < 0.0 || f.efficiency > 1.0) {
+      return "failure " + std::to_string(i) + ": needs an existing rotor, finite time, efficiency in [0, 1]";
+    }
+  }
+  const SensorNoise& n = env.noise;
+  for (double s : {n.position, n.velocity, n.attitude, n.rate}) {
+    if (!finite(s) || s < 0.0) {
+      return "sensor noise deviations must be finite and >= 0";
+    }
+  }
+  return "";
+}
+
+namespace {
+const VehicleDesc& validated(const VehicleDesc& v, const EnvironmentDesc& e, double dt) {
+  const std::string err = Simulator::checkSetup(v, e, dt);
+  if (!err.empty()) {
+    throw std::invalid_argument("fullact_sim: " + err);
+  }
+  return v;
+}
+}  // namespace
+
+Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt)
+    : vehicle_(validated(vehicle, environment, dt)),
+      env_(environment),
+      dt_(dt),
+      wind_(environment.wind, dt, deriveSeed(environment.seed, kTurbulenceStream)),
+      noise_rng_(deriveSeed(environment.seed, kNoiseStream)) {
+  for (size_t i = 0; i < vehicle_.rotors.size(); ++i) {
+    const RotorDesc& r = vehicle_.rotors[i];
+    decay_up_full_[i] = std::exp(-dt_ / r.tau_up);
+    decay_up_half_[i] = std::exp(-0.5 * dt_ / r.tau_up);
+    decay_down_full_[i] = std::exp(-dt_ / r.tau_down);
+    decay_down_half_[i] = std::exp(-0.5 * dt_ / r.tau_down);
+    eff_[i] = 1.0;
+  }
+  inertia_inv_ = vehicle_.inertia.inverse();
+  inv_mass_ = 1.0 / vehicle_.mass;
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(vehicle_.inertia, Eigen::EigenvaluesOnly);
+  inv_meff_max_ = inv_mass_ + vehicle_.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+  State s;
+  if (env_.ground.enabled) {
+    s.position.z() = env_.ground.height;
+  }
+  setState(s);
+}
+
+bool Simulator::onGround(const State& s) const {
+  return env_.ground.enabled && s.position.z() >= env_.ground.height;
+}
+
+void Simulator::setState(const State& s) {
+  state_ = s;
+  state_.attitude.normalize();
+  landed_ = onGround(state_) && state_.velocity.z() >= 0.0;
+  if (landed_) {
+    state_.position.z() = env_.ground.height;
+    state_.velocity.setZero();
+    state_.rates.setZero();
+  }
+}
+
+void Simulator::setRotorSpeeds(const std::array<double, kMaxRotors>& w) {
+  for (size_t i = 0; i < vehicle_.rotors.size(); ++i) {
+    const double lim = vehicle_.rotors[i].w_max;
+    w_[i] = std::isfinite(w[i]) ? std::clamp(w[i], -lim, lim) : 0.0;
+  }
+}
+
+void Simulator::setExternalWrench(const Vec3& force, const Vec3& torque) {
+  user_force_ = finite(force) ? force : Vec3::Zero();
+  user_torque_ = finite(torque) ? torque : Vec3::Zero();
+}
+
+double Simulator::rotorThrust(int i) const {
+  const size_t k = static_cast<size_t>(i);
+  return eff_[k] * vehicle_.rotors[k].kf * w_[k] * std::fabs(w_[k]);
+}
+
+void Simulator::updateFailures(double t) {
+  for (const RotorFailure& f : env_.failures) {
+    if (t >= f.time) {
+      eff_[static_cast<size_t>(f.rotor)] = f.efficiency;
+    }
+  }
+}
+
+void Simulator::externalWrench(double t, Vec3* force, Vec3* torque) const {
+  *force = user_force_;
+  *torque = user_torque_;
+  for (const WrenchInjection& w : env_.wrenches) {
+    if (t >= w.start && t < w.end) {
+      *force += w.force;
+      *torque += w.torque;
+    }
+  }
+}
+
+Simulator::BodyWrench Simulator::rotorWrench(const std::array<double, kMaxRotors>& w) const {
+  BodyWrench out;
+  for (size_t i = 0; i < vehicle_.rotors.size(); ++i) {
+    const RotorDesc& r = vehicle_.rotors[i];
+    const double thrust = eff_[i] * r.kf * w[i] * std::fabs(w[i]);
+    out.force += thrust * r.axis;
+    out.torque += thrust * (r.position.cross(r.axis) - r.km * r.axis);
+  }
+  return out;
+}
+
+void Simulator::wallContact(const State& s, const Mat3& rot, Vec3* force, Vec3* torque,
+                            ContactInfo* contact) const {
+  force->setZero();
+  torque->setZero();
+  if (contact != nullptr) {
+    *contact = ContactInfo{};
+  }
+  if (env_.walls.empty()) {
+    return;
+  }
+  const Vec3& r_b = vehicle_.contact_point;
+  const Vec3 tip = s.position + rot * r_b;
+  const Vec3 tip_vel = s.velocity + rot * s.rates.cross(r_b);
+  if (contact != nullptr) {
+    contact->point = tip;
+  }
+  for (size_t j = 0; j < env_.walls.size(); ++j) {
+    const Wall& w = env_.walls[j];
+    const double dist = (tip - w.point).dot(w.normal);
+    if (dist >= 0.0) {
+      continue;
+    }
+    const double depth = -dist;
+    const double vn = tip_vel.dot(w.normal);
+    // The wall pushes but never pulls, even while the damper would (separating contact).
+    const double normal = std::max(w.stiffness * depth - w.damping * vn, 0.0);
+    const Vec3 vt = tip_vel - vn * w.normal;
+    const double slip = std::max(kFrictionSlip, w.friction * normal * dt_ * inv_meff_max_);
+    const Vec3 friction = (-w.friction * normal / std::max(vt.norm(), slip)) * vt;
+    const Vec3 f = normal * w.normal + friction;
+    *force += f;
+    if (contact != nullptr) {
+      if (!contact->in_contact) {
+        contact->wall = static_cast<int>(j);
+      }
+      contact->in_contact = true;
+      contact->penetration = std::max(contact->penetration, depth);
+      contact->normal_force += normal;
+      contact->friction_force += friction;
+    }
+  }
+  *torque = r_b.cross(rot.transpose() * *force);
+}
+
+Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors, const Vec3& wind,
+                                       const Vec3& ext_f, const Vec3& ext_t, Forces* forces,
+                                       ContactInfo* contact) const {
+  // RK4 stages carry a slightly non-unit quaternion; the rotation uses its normalised value.
+  const Mat3 rot = s.attitude.normalized().toRotationMatrix();
+  const Vec3 drag_f = -vehicle_.drag_linear * (s.velocity - wind);
+  const Vec3 drag_t = -vehicle_.drag_angular * s.rates;
+  Vec3 contact_f;
+  Vec3 contact_t;
+  wallContact(s, rot, &contact_f, &contact_t, contact);
+  const Vec3 force = rot * rotors.force + drag_f + contact_f + ext_f;
+  const Vec3 torque = rotors.torque + drag_t + contact_t + ext_t;
+  Deriv d;
+  d.dp = s.velocity;
+  d.dv = force * inv_mass_ + Vec3(0.0, 0.0, env_.gravity);
+  d.dw = inertia_inv_ * (torque - s.rates.cross(vehicle_.inertia * s.rates));
+  // q' = q (x) (0, w) / 2
+  const Quat& q = s.attitude;
+  const Vec3& w = s.rates;
+  d.dq << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
+      0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
+      0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
+      0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
+  if (forces != nullptr) {
+    forces->rotor_force = rotors.force;
+    forces->rotor_torque = rotors.torque;
+    forces->drag_force = drag_f;
+    forces->drag_torque = drag_t;
+    forces->contact_force = contact_f;
+    forces->contact_torque = contact_t;
+    forces->ground_force.setZero();
+    forces->external_force = ext_f;
+    forces->external_torque = ext_t;
+    forces->acceleration = d.dv;
+    forces->angular_acceleration = d.dw;
+    forces->specific_force = rot.transpose() * (force * inv_mass_);
+    forces->wind = wind;
+  }
+  return d;
+}
+
+Forces Simulator::evaluate(ContactInfo* contact) const {
+  Forces f;
+  ContactInfo c;
+  Vec3 ext_f;
+  Vec3 ext_t;
+  externalWrench(time(), &ext_f, &ext_t);
+  derivative(state_, rotorWrench(w_), wind_.velocity(time()), ext_f, ext_t, &f, &c);
+  if (landed_ && f.acceleration.z() >= 0.0) {
+    // Held by the ground: its reaction cancels everything else.
+    f.ground_force = -vehicle_.mass * f.acceleration;
+    f.specific_force += state_.attitude.conjugate() * (f.ground_force * inv_mass_);
+    f.acceleration.setZero();
+    f.angular_acceleration.setZero();
+  }
+  if (contact != nullptr) {
+    *contact = c;
+  }
+  return f;
+}
+
+void Simulator::land() {
+  touchdown_speed_ = state_.velocity.z();
+  state_.position.z() = env_.ground.height;
+  state_.velocity.setZero();
+  state_.rates.setZero();
+  // The landing gear levels the vehicle; it keeps its heading.
+  state_.attitude = Quat(Eigen::AngleAxisd(yawOf(state_.attitude), Vec3::UnitZ()));
+  landed_ = true;
+}
+
+void Simulator::step(const Commands& u) {
+  const double t = time();
+  const double h = dt_;
+  updateFailures(t);
+
+  // Rotor speeds at t, t + h/2 and t + h from the exact first-order response to the held command.
+  std::array<double, kMaxRotors> w_half{};
+  std::array<double, kMaxRotors> w_full{};
+  for (size_t i = 0; i < vehicle_.rotors.size(); ++i) {
+    const double cmd = commandedSpeed(vehicle_.rotors[i], u[i]);
+    const double w0 = w_[i];
+    const bool speeding_up = std::fabs(cmd) > std::fabs(w0) && cmd * w0 >= 0.0;
+    const double e_half = speeding_up ? decay_up_half_[i] : decay_down_half_[i];
+    const double e_full = speeding_up ? decay_up_full_[i] : decay_down_full_[i];
+    w_half[i] = cmd + (w0 - cmd) * e_half;
+    w_full[i] = cmd + (w0 - cmd) * e_full;
+  }
+  const BodyWrench r0 = rotorWrench(w_);
+  const BodyWrench r_half = rotorWrench(w_half);
+  const BodyWrench r1 = rotorWrench(w_full);
+  const Vec3 wind0 = wind_.velocity(t);
+  const Vec3 wind_half = wind_.velocity(t + 0.5 * h);
+  const Vec3 wind1 = wind_.velocity(t + h);
+  Vec3 ext_f;
+  Vec3 ext_t;
+  externalWrench(t, &ext_f, &ext_t);
+
+  const Deriv k1 = derivative(state_, r0, wind0, ext_f, ext_t, &forces_, &contact_);
+  bool airborne = true;
+  if (landed_) {
+    if (k1.dv.z() < 0.0) {
+      landed_ = false;  // net force pulls up: lift off this step
+    } else {
+      airborne = false;
+      forces_.ground_force = -vehicle_.mass * forces_.acceleration;
+      forces_.specific_force += state_.attitude.conjugate() * (forces_.ground_force * inv_mass_);
+      forces_.acceleration.setZero();
+      forces_.angular_acceleration.setZero();
+    }
+  }
+  if (airborne) {
+    const State s2 = addScaled(state_, 0.5 * h, k1.dp, k1.dv, k1.dq, k1.dw);
+    const Deriv k2 = derivative(s2, r_half, wind_half, ext_f, ext_t, nullptr, nullptr);
+    const State s3 = addScaled(state_, 0.5 * h, k2.dp, k2.dv, k2.dq, k2.dw);
+    const Deriv k3 = derivative(s3, r_half, wind_half, ext_f, ext_t, nullptr, nullptr);
+    const State s4 = addScaled(state_, h, k3.dp, k3.dv, k3.dq, k3.dw);
+    const Deriv k4 = derivative(s4, r1, wind1, ext_f, ext_t, nullptr, nullptr);
+    state_ = addScaled(state_, h / 6.0, k1.dp + 2.0 * (k2.dp + k3.dp) + k4.dp,
+                       k1.dv + 2.0 * (k2.dv + k3.dv) + k4.dv, k1.dq + 2.0 * (k2.dq + k3.dq) + k4.dq,
+                       k1.dw + 2.0 * (k2.dw + k3.dw) + k4.dw);
+    state_.attitude.normalize();
+  }
+  w_ = w_full;
+  ++steps_;
+  wind_.step();
+  if (airborne && onGround(state_)) {
+    land();
+  }
+}
+
+State Simulator::measuredState() {
+  State m = state_;
+  const SensorNoise& n = env_.noise;
+  auto noise3 = [this](double sigma) {
+    const double x = noise_rng_.next();
+    const double y = noise_rng_.next();
+    const double z = noise_rng_.next();
+    return Vec3(sigma * x, sigma * y, sigma * z);
+  };
+  if (n.position > 0.0) {
+    m.position += noise3(n.position);
+  }
+  if (n.velocity > 0.0) {
+    m.velocity += noise3(n.velocity);
+  }
+  if (n.attitude > 0.0) {
+    const Vec3 e = noise3(n.attitude);
+    const double angle = e.norm();
+    if (angle > 0.0) {
+      m.attitude = (m.attitude * Quat(Eigen::AngleAxisd(angle, e / angle))).normalized();
+    }
+  }
+  if (n.rate > 0.0) {
+    m.rates += noise3(n.rate);
+  }
+  return m;
+}
+
+}  // namespace fullact::sim

@@ -1,0 +1,153 @@
+// 6-DoF multirotor plant for the SITL: rigid body with quaternion attitude integrated by RK4, rotors
+// with first-order speed dynamics behind an ESC that linearises thrust, body drag in the wind, ground
+// and wall contact, injected wrenches, rotor failures, sensor noise. Deterministic: the same
+// description, seed and command sequence give bit-identical states.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fullact_sim/Environment.hpp"
+#include "fullact_sim/Vehicle.hpp"
+
+namespace fullact::sim {
+
+using Quat = Eigen::Quaterniond;
+using Commands = std::array<double, kMaxRotors>;
+
+// Rigid-body state: NED position and velocity of the centre of mass, attitude body -> NED (Hamilton),
+// body rates FRD.
+struct State {
+  Vec3 position{0.0, 0.0, 0.0};
+  Vec3 velocity{0.0, 0.0, 0.0};
+  Quat attitude{Quat::Identity()};
+  Vec3 rates{0.0, 0.0, 0.0};
+};
+
+// Breakdown of what acts on the body, evaluated at one instant.
+struct Forces {
+  Vec3 rotor_force{0.0, 0.0, 0.0};      // N, body: sum of rotor thrusts
+  Vec3 rotor_torque{0.0, 0.0, 0.0};     // N m, body: thrust moments and drag torques
+  Vec3 drag_force{0.0, 0.0, 0.0};       // N, NED
+  Vec3 drag_torque{0.0, 0.0, 0.0};      // N m, body
+  Vec3 contact_force{0.0, 0.0, 0.0};    // N, NED: walls
+  Vec3 contact_torque{0.0, 0.0, 0.0};   // N m, body: walls
+  Vec3 ground_force{0.0, 0.0, 0.0};     // N, NED: reaction holding a landed vehicle
+  Vec3 external_force{0.0, 0.0, 0.0};   // N, NED: injected
+  Vec3 external_torque{0.0, 0.0, 0.0};  // N m, body: injected
+  Vec3 acceleration{0.0, 0.0, 0.0};     // m/s^2, NED, including gravity
+  Vec3 angular_acceleration{0.0, 0.0, 0.0};  // rad/s^2, body
+  Vec3 specific_force{0.0, 0.0, 0.0};   // m/s^2, body: what an accelerometer measures
+  Vec3 wind{0.0, 0.0, 0.0};             // m/s, NED air velocity at the vehicle
+};
+
+// Wall contact at one instant (the sum over walls; `wall` is the first wall touched, -1 for none).
+struct ContactInfo {
+  bool in_contact{false};
+  int wall{-1};
+  double penetration{0.0};   // m, deepest
+  double normal_force{0.0};  // N, sum of normal force magnitudes
+  Vec3 friction_force{0.0, 0.0, 0.0};  // N, NED
+  Vec3 point{0.0, 0.0, 0.0};           // m, NED position of the contact point
+};
+
+class Simulator {
+ public:
+  // Throws std::invalid_argument naming the first problem when the vehicle, the environment or the
+  // step cannot be simulated (checkVehicle / checkSetup). Starts at t = 0, at rest on the ground
+  // (or at the origin without ground), rotors stopped.
+  Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt = 1.0e-3);
+
+  // "" when the combination is valid: also refuses walls too stiff or damped for the time step.
+  static std::string checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& environment,
+                                double dt);
+
+  // Advances one time step with rotor commands u_i held: [0, 1] for normal rotors ([-1, 1]
+  // bidirectional), values beyond are clamped, non-finite values and exact zero stop the rotor.
+  // Entries past the rotor count are ignored.
+  void step(const Commands& u);
+
+  double time() const { return static_cast<double>(steps_) * dt_; }
+  uint64_t steps() const { return steps_; }
+  double dt() const { return dt_; }
+  const State& state() const { return state_; }
+  const VehicleDesc& vehicle() const { return vehicle_; }
+  const EnvironmentDesc& environment() const { return env_; }
+
+  // Replaces the rigid-body state (the quaternion is normalised). Decides landed/airborne anew: a
+  // state at or below the ground with no upward velocity is landed.
+  void setState(const State& s);
+  // Rotor speeds in rad/s (e.g. to start a test at hover); clamped to [-w_max, w_max].
+  void setRotorSpeeds(const std::array<double, kMaxRotors>& w);
+  // Extra wrench applied until changed (force NED at the centre of mass, torque body).
+  void setExternalWrench(const Vec3& force, const Vec3& torque);
+
+  int rotorCount() const { return static_cast<int>(vehicle_.rotors.size()); }
+  double rotorSpeed(int i) const { return w_[static_cast<size_t>(i)]; }
+  double rotorThrust(int i) const;  // N along the rotor axis, failures included
+  double rotorEfficiency(int i) const { return eff_[static_cast<size_t>(i)]; }
+
+  bool landed() const { return landed_; }
+  double touchdownSpeed() const { return touchdown_speed_; }  // m/s, vertical, of the last landing
+  // Forces and contact at the start of the last step (zero before the first step).
+  const Forces& forces() const { return forces_; }
+  const ContactInfo& contact() const { return contact_; }
+  // Forces and contact at the current state, time and rotor speeds, without stepping.
+  Forces evaluate(ContactInfo* contact = nullptr) const;
+
+  // The state the controller sees: the true state plus seeded Gaussian noise (EnvironmentDesc::noise).
+  // Each call draws new noise from the noise stream.
+  State measuredState();
+  Vec3 windVelocity() const { return wind_.velocity(time()); }
+
+ private:
+  struct Deriv {
+    Vec3 dp;
+    Vec3 dv;
+    Eigen::Vector4d dq;  // (w, x, y, z)
+    Vec3 dw;
+  };
+  struct BodyWrench {
+    Vec3 force{0.0, 0.0, 0.0};
+    Vec3 torque{0.0, 0.0, 0.0};
+  };
+
+  BodyWrench rotorWrench(const std::array<double, kMaxRotors>& w) const;
+  Deriv derivative(const State& s, const BodyWrench& rotors, const Vec3& wind, const Vec3& ext_f,
+                   const Vec3& ext_t, Forces* forces, ContactInfo* contact) const;
+  void wallContact(const State& s, const Eigen::Matrix3d& r, Vec3* force, Vec3* torque,
+                   ContactInfo* contact) const;
+  void externalWrench(double t, Vec3* force, Vec3* torque) const;
+  void updateFailures(double t);
+  bool onGround(const State& s) const;
+  void land();
+
+  VehicleDesc vehicle_;
+  EnvironmentDesc env_;
+  double dt_;
+  uint64_t steps_{0};
+  State state_;
+  std::array<double, kMaxRotors> w_{};
+  std::array<double, kMaxRotors> eff_{};
+  // exp(-dt/tau) and exp(-dt/(2 tau)) per rotor for tau_up and tau_down: exact motor response.
+  std::array<double, kMaxRotors> decay_up_full_{};
+  std::array<double, kMaxRotors> decay_up_half_{};
+  std::array<double, kMaxRotors> decay_down_full_{};
+  std::array<double, kMaxRotors> decay_down_half_{};
+  Mat3 inertia_inv_{Mat3::Identity()};
+  double inv_mass_{1.0};
+  double inv_meff_max_{1.0};  // largest 1/effective mass at the contact point (friction smoothing)
+  Vec3 user_force_{0.0, 0.0, 0.0};
+  Vec3 user_torque_{0.0, 0.0, 0.0};
+  Wind wind_;
+  GaussianRng noise_rng_;
+  bool landed_{false};
+  double touchdown_speed_{0.0};
+  Forces forces_;
+  ContactInfo contact_;
+};
+
+}  // namespace fullact::sim

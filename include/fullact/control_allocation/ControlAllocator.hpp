@@ -1,0 +1,95 @@
+// Control allocation: body torque and 3-D thrust setpoints (normalized) to rotor commands.
+//
+// Methods (CA_METHOD):
+//   0 PseudoInverseClip       u = clip(B+ d): PX4's CA_METHOD 0.
+//   1 SequentialDesaturation  PX4's CA_METHOD 1 (airmode off): mix, then shift thrust z, roll, pitch,
+//                             yaw along their pseudo-inverse columns to unsaturate; lateral thrust is
+//                             mixed in and never desaturated.
+//   2 Prioritized (default)   exact prioritised allocation: the pseudo-inverse when it fits the rotor
+//                             limits, otherwise a lexicographic L1 problem solved by a bounded simplex:
+//                             minimize the error of priority level 1 (roll/pitch by default), then of
+//                             level 2 (yaw) without making level 1 worse, then thrust z, then lateral.
+//                             The commands are then moved toward the pseudo-inverse of the achieved
+//                             wrench as far as the limits allow, which changes no achieved axis.
+// Real-time: fixed-size storage inside the object, no heap, at most kMaxPivots simplex pivots.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "fullact/control_allocation/Effectiveness.hpp"
+#include "fullact/control_allocation/LexicographicSimplex.hpp"
+
+namespace fullact {
+
+enum class AllocationMethod : int32_t {
+  PseudoInverseClip = 0,
+  SequentialDesaturation = 1,
+  Prioritized = 2,
+};
+
+// CA_PRIO: which wrench axes give way first when the demand is not attainable (first = kept best).
+enum class AllocationPriority : int32_t {
+  RollPitchYawThrustLateral = 0,  // roll/pitch > yaw > thrust z > lateral thrust (default)
+  RollPitchThrustYawLateral = 1,  // roll/pitch > thrust z > yaw > lateral thrust
+  TorqueThrustLateral = 2,        // roll/pitch/yaw together > thrust z > lateral thrust
+  TorqueThrust = 3,               // torque > 3-D thrust
+};
+
+// Wrench axes in PX4 row order.
+enum WrenchAxis : int { kRoll = 0, kPitch = 1, kYaw = 2, kThrustX = 3, kThrustY = 4, kThrustZ = 5 };
+
+struct AllocationOutput {
+  std::array<float, kMaxRotors> u{};  // rotor commands; entries >= count are 0
+  int count{0};
+  Vec3 torque_achieved{0.f, 0.f, 0.f};  // normalized
+  Vec3 thrust_achieved{0.f, 0.f, 0.f};  // normalized, body FRD
+  Vec3 unallocated_torque{0.f, 0.f, 0.f};  // setpoint - achieved
+  Vec3 unallocated_thrust{0.f, 0.f, 0.f};
+  // Per axis (PX4 row order): the setpoint asked for more (positive) / less (negative) than achieved.
+  // The rate controller stops integrating in a saturated direction (anti-windup).
+  std::array<bool, 6> saturation_positive{};
+  std::array<bool, 6> saturation_negative{};
+  bool saturated{false};  // some axis not achieved
+  int iterations{0};      // simplex pivots used (prioritized method)
+};
+
+class ControlAllocator {
+ public:
+  static constexpr int kMaxPivots = 64;
+  static constexpr float kSaturationTolerance = 1e-5f;
+
+  // Takes a copy of the effectiveness (valid() required).
+  Result setEffectiveness(const Effectiveness& effectiveness);
+  const Effectiveness& effectiveness() const { return eff_; }
+
+  void setMethod(AllocationMethod method) { method_ = method; }
+  Result setMethod(int32_t ca_method);  // CA_METHOD value
+  AllocationMethod method() const { return method_; }
+
+  void setPriority(AllocationPriority priority);
+  Result setPriority(int32_t ca_prio);  // CA_PRIO value
+  AllocationPriority priority() const { return priority_; }
+  // Priority level (0 = kept best) of a wrench axis under the current priority, and the level count.
+  int levelOf(int axis) const;
+  int levelCount() const;
+
+  // Non-finite setpoint components are treated as 0. Without a valid effectiveness, returns zeros.
+  AllocationOutput allocate(const Vec3& torque_sp, const Vec3& thrust_sp);
+
+ private:
+  using Wrench = Eigen::Matrix<float, 6, 1>;
+  using Rotors = Effectiveness::RotorVector;
+  Rotors allocatePseudoInverseClip(const Wrench& d) const;
+  Rotors allocateSequentialDesaturation(const Wrench& d) const;
+  Rotors allocatePrioritized(const Wrench& d, int& iterations);
+  bool inBounds(const Rotors& u, float tol) const;
+  void configureLp();  // the parts of the LP that only change with geometry and priority
+
+  Effectiveness eff_{};
+  AllocationMethod method_{AllocationMethod::Prioritized};
+  AllocationPriority priority_{AllocationPriority::RollPitchYawThrustLateral};
+  LexicographicSimplex<float, 6, kMaxRotors, 4> lp_{};
+};
+
+}  // namespace fullact

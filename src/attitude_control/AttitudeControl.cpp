@@ -1,0 +1,86 @@
+#include "fullact/attitude_control/AttitudeControl.hpp"
+
+namespace fullact {
+
+Result AttitudeControl::setProportionalGain(const Vec3& p, float yaw_weight) {
+  if (!p.allFinite() || (p.array() < 0.f).any()) {
+    return Result::failure("attitude gains must be finite and >= 0");
+  }
+  if (!(yaw_weight >= 0.f) || !(yaw_weight <= 1.f)) {
+    return Result::failure("yaw weight must be in [0, 1]");
+  }
+  proportional_gain_ = p;
+  yaw_w_ = yaw_weight;
+  // The weight scales the yaw part of the error quaternion; dividing the gain restores p.z for an
+  // error that is pure yaw (PX4 does the same).
+  if (yaw_w_ > 1e-4f) {
+    proportional_gain_.z() /= yaw_w_;
+  }
+  return Result::success();
+}
+
+Result AttitudeControl::setRateLimit(const Vec3& rate_limit) {
+  if (!rate_limit.allFinite() || !(rate_limit.array() > 0.f).all()) {
+    return Result::failure("rate limits must be finite and > 0");
+  }
+  rate_limit_ = rate_limit;
+  return Result::success();
+}
+
+Result AttitudeControl::setAttitudeSetpoint(const Quat& qd, float yawspeed_setpoint) {
+  const float n = qd.norm();
+  if (!isFinite(qd) || !(n > 1e-3f)) {
+    return Result::failure("attitude setpoint must be a finite, non-zero quaternion");
+  }
+  attitude_setpoint_q_ = Quat(qd.coeffs() / n);
+  yawspeed_setpoint_ = std::isfinite(yawspeed_setpoint) ? yawspeed_setpoint : 0.f;
+  return Result::success();
+}
+
+Vec3 AttitudeControl::update(const Quat& q_in) const {
+  const float qn = q_in.norm();
+  if (!isFinite(q_in) || !(qn > 1e-3f)) {
+    return Vec3::Zero();
+  }
+  const Quat q(q_in.coeffs() / qn);
+  Quat qd = attitude_setpoint_q_;
+
+  // Reduced attitude: the smallest rotation that brings the current thrust axis onto the desired one.
+  const Vec3 e_z = q * Vec3::UnitZ();
+  const Vec3 e_z_d = qd * Vec3::UnitZ();
+  Quat qd_red;
+  if (e_z.dot(e_z_d) < -1.f + 1e-5f) {
+    // Upside down relative to the setpoint: the shortest tilt axis is undefined; use the full
+    // attitude, yaw included.
+    qd_red = qd;
+  } else {
+    qd_red = Quat::FromTwoVectors(e_z, e_z_d) * q;
+  }
+
+  // What is left is a rotation about the (desired) body z axis: apply only the yaw-weight fraction.
+  Quat q_mix = qd_red.inverse() * qd;
+  if (q_mix.w() < 0.f) {
+    q_mix.coeffs() = -q_mix.coeffs();
+  }
+  const float w = clampf(q_mix.w(), -1.f, 1.f);
+  const float z = clampf(q_mix.z(), -1.f, 1.f);
+  qd = qd_red * Quat(std::cos(yaw_w_ * std::acos(w)), 0.f, 0.f, std::sin(yaw_w_ * std::asin(z)));
+
+  // Error quaternion in the body frame, shortest way round.
+  Quat qe = q.inverse() * qd;
+  if (qe.w() < 0.f) {
+    qe.coeffs() = -qe.coeffs();
+  }
+  const Vec3 eq = 2.f * qe.vec();
+  Vec3 rate_sp = eq.cwiseProduct(proportional_gain_);
+
+  // Yaw rate feed-forward is about NED down: express that axis in the body frame.
+  rate_sp += (q.inverse() * Vec3::UnitZ()) * yawspeed_setpoint_;
+
+  for (int i = 0; i < 3; ++i) {
+    rate_sp(i) = clampf(rate_sp(i), -rate_limit_(i), rate_limit_(i));
+  }
+  return rate_sp;
+}
+
+}  // namespace fullact

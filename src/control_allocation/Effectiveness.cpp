@@ -1,0 +1,82 @@
+#include "fullact/control_allocation/Effectiveness.hpp"
+
+#include <Eigen/Eigenvalues>
+
+namespace fullact {
+
+Result Effectiveness::setGeometry(const AirframeGeometry& g) {
+  const Result v = validateGeometry(g);
+  if (!v) {
+    return v;
+  }
+  Matrix phys = Matrix::Zero();
+  RotorVector lo = RotorVector::Zero();
+  RotorVector hi = RotorVector::Zero();
+  float f_max = 0.f;
+  float arm_sum = 0.f;
+  for (int i = 0; i < g.count; ++i) {
+    const RotorGeometry& r = g.rotors[static_cast<size_t>(i)];
+    const Vec3 a = r.axis.normalized();
+    const Vec3 force = r.ct * a;
+    phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
+    phys.block<3, 1>(3, i) = force;
+    lo(i) = r.bidirectional ? -1.f : r.u_min;
+    hi(i) = 1.f;
+    // Largest contribution along -z_B: a reversible rotor can push either way.
+    f_max += r.bidirectional ? std::fabs(force.z()) : (force.z() < 0.f ? -force.z() : 0.f);
+    arm_sum += std::hypot(r.position.x(), r.position.y());
+  }
+  if (!(f_max > 1e-6f)) {
+    return Result::failure("no rotor can push along -z_B: normalized thrust undefined");
+  }
+  float arm = arm_sum / static_cast<float>(g.count);
+  if (arm < 1e-3f) {
+    arm = 1.f;
+  }
+
+  Matrix norm = phys;
+  norm.topRows<3>() /= f_max * arm;
+  norm.bottomRows<3>() /= f_max;
+
+  // Pseudo-inverse B^T (B B^T)^+ from the eigen-decomposition of the 6 x 6 Gram matrix; the same
+  // decomposition gives the rank. Fixed sizes: no heap.
+  const Eigen::Matrix<float, 6, 6> gram = norm * norm.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<float, 6, 6>> es(gram);
+  const Eigen::Matrix<float, 6, 1> lambda = es.eigenvalues();
+  const float lmax = lambda.maxCoeff();
+  Eigen::Matrix<float, 6, 1> inv = Eigen::Matrix<float, 6, 1>::Zero();
+  int rank = 0;
+  for (int k = 0; k < 6; ++k) {
+    if (lambda(k) > 1e-6f * lmax && lambda(k) > 1e-10f) {
+      inv(k) = 1.f / lambda(k);
+      ++rank;
+    }
+  }
+  const Eigen::Matrix<float, 6, 6> gram_pinv =
+      es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+
+  geometry_ = g;
+  count_ = g.count;
+  physical_ = phys;
+  normalized_ = norm;
+  pinv_ = norm.transpose() * gram_pinv;
+  u_min_ = lo;
+  u_max_ = hi;
+  f_max_ = f_max;
+  arm_ = arm;
+  rank_ = rank;
+  return Result::success();
+}
+
+const char* Effectiveness::actuationMessage() const {
+  if (count_ == 0) {
+    return "no airframe geometry";
+  }
+  if (rank_ == 6) {
+    return "";
+  }
+  return "airframe is underactuated (effectiveness rank < 6): only the full-tilt attitude strategy "
+         "applies";
+}
+
+}  // namespace fullact

@@ -1,0 +1,275 @@
+#include "fullact/position_control/PositionControl.hpp"
+
+namespace fullact {
+
+namespace {
+
+// PX4 semantics: a NaN setpoint takes the addition; a finite one adds a finite addition only.
+void addIfNotNan(float& setpoint, float addition) {
+  if (std::isfinite(setpoint) && std::isfinite(addition)) {
+    setpoint += addition;
+  } else if (!std::isfinite(setpoint)) {
+    setpoint = addition;
+  }
+}
+void addIfNotNan(Vec3& setpoint, const Vec3& addition) {
+  for (int i = 0; i < 3; ++i) {
+    addIfNotNan(setpoint(i), addition(i));
+  }
+}
+void setZeroIfNan(Vec3& v) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(v(i))) {
+      v(i) = 0.f;
+    }
+  }
+}
+bool nonNegative(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all(); }
+
+}  // namespace
+
+namespace control_math {
+
+void limitTilt(Vec3& body_unit, const Vec3& world_unit, float max_angle) {
+  const float dot = clampf(body_unit.dot(world_unit), -1.f, 1.f);
+  const float angle = std::acos(dot);
+  if (angle <= max_angle) {
+    return;
+  }
+  Vec3 rejection = body_unit - dot * world_unit;
+  if (rejection.squaredNorm() < 1e-12f) {
+    // Exactly opposite (or aligned): any perpendicular direction works; pick one deterministically.
+    rejection = world_unit.unitOrthogonal();
+  }
+  body_unit = std::cos(max_angle) * world_unit + std::sin(max_angle) * rejection.normalized();
+}
+
+Vec2 constrainXY(const Vec2& v0, const Vec2& v1, float max) {
+  const Vec2 sum = v0 + v1;
+  if (sum.norm() <= max) {
+    return sum;
+  }
+  const float n0 = v0.norm();
+  if (n0 >= max) {
+    return n0 > 1e-9f ? Vec2(v0 * (max / n0)) : Vec2::Zero();
+  }
+  // |v0 + s v1| = max, positive root of a s^2 + b s + c = 0 with c < 0, so the root is in (0, 1).
+  const float a = v1.squaredNorm();
+  if (a < 1e-12f) {
+    return v0;
+  }
+  const float b = 2.f * v0.dot(v1);
+  const float c = v0.squaredNorm() - max * max;
+  const float s = (-b + std::sqrt(b * b - 4.f * a * c)) / (2.f * a);
+  return v0 + clampf(s, 0.f, 1.f) * v1;
+}
+
+}  // namespace control_math
+
+Result PositionControl::setPositionGains(const Vec3& p) {
+  if (!nonNegative(p)) {
+    return Result::failure("position gains must be finite and >= 0");
+  }
+  gain_pos_p_ = p;
+  return Result::success();
+}
+
+Result PositionControl::setVelocityGains(const Vec3& p, const Vec3& i, const Vec3& d) {
+  if (!nonNegative(p) || !nonNegative(i) || !nonNegative(d)) {
+    return Result::failure("velocity gains must be finite and >= 0");
+  }
+  if (!(p.x() > 0.f) || !(p.y() > 0.f)) {
+    // The tracking anti-windup gain is 2 / P_xy.
+    return Result::failure("horizontal velocity P gain must be > 0");
+  }
+  gain_vel_p_ = p;
+  gain_vel_i_ = i;
+  gain_vel_d_ = d;
+  return Result::success();
+}
+
+Result PositionControl::setVelocityLimits(float horizontal, float up, float down) {
+  if (!(horizontal > 0.f) || !(up > 0.f) || !(down > 0.f) || !std::isfinite(horizontal) ||
+      !std::isfinite(up) || !std::isfinite(down)) {
+    return Result::failure("velocity limits must be finite and > 0");
+  }
+  lim_vel_horizontal_ = horizontal;
+  lim_vel_up_ = up;
+  lim_vel_down_ = down;
+  return Result::success();
+}
+
+Result PositionControl::setThrustLimits(float min, float max) {
+  if (!(min >= 0.f) || !(max <= 1.f) || !(min < max)) {
+    return Result::failure("thrust limits need 0 <= min < max <= 1");
+  }
+  if (!(hover_thrust_ > min) || !(hover_thrust_ < max)) {
+    return Result::failure("thrust limits must enclose the hover thrust");
+  }
+  lim_thr_min_ = min;
+  lim_thr_max_ = max;
+  return Result::success();
+}
+
+Result PositionControl::setHorizontalThrustMargin(float margin) {
+  if (!(margin >= 0.f) || !(margin < 1.f)) {
+    return Result::failure("horizontal thrust margin must be in [0, 1)");
+  }
+  lim_thr_xy_margin_ = margin;
+  return Result::success();
+}
+
+Result PositionControl::setTiltLimit(float tilt) {
+  if (!(tilt > 0.f) || !(tilt <= kPi / 2.f)) {
+    return Result::failure("tilt limit must be in (0, pi/2]");
+  }
+  lim_tilt_ = tilt;
+  return Result::success();
+}
+
+Result PositionControl::setHoverThrust(float hover_thrust) {
+  if (!(hover_thrust > lim_thr_min_) || !(hover_thrust < lim_thr_max_)) {
+    return Result::failure("hover thrust must lie strictly between the thrust limits");
+  }
+  // Keep the vertical thrust continuous: thr_z = acc_z h / g - h must not change when h does, so the
+  // vertical integrator (part of acc_z) takes the difference.
+  const float acc_z = std::isfinite(acc_sp_.z()) ? acc_sp_.z() : 0.f;
+  vel_int_.z() += (hover_thrust - hover_thrust_) / hover_thrust * (kGravity - acc_z);
+  vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
+  hover_thrust_ = hover_thrust;
+  return Result::success();
+}
+
+void PositionControl::setInputSetpoint(const TrajectorySetpoint& setpoint) {
+  pos_sp_ = setpoint.position;
+  vel_sp_ = setpoint.velocity;
+  acc_sp_ = setpoint.acceleration;
+  yaw_sp_ = setpoint.yaw;
+  yawspeed_sp_ = setpoint.yawspeed;
+}
+
+bool PositionControl::inputValid() const {
+  bool valid = true;
+  for (int i = 0; i < 3; ++i) {
+    valid = valid && (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i)) ||
+                      std::isfinite(acc_sp_(i)));
+  }
+  valid = valid && (std::isfinite(pos_sp_.x()) == std::isfinite(pos_sp_.y()));
+  valid = valid && (std::isfinite(vel_sp_.x()) == std::isfinite(vel_sp_.y()));
+  valid = valid && (std::isfinite(acc_sp_.x()) == std::isfinite(acc_sp_.y()));
+  for (int i = 0; i < 3; ++i) {
+    if (std::isfinite(pos_sp_(i))) {
+      valid = valid && std::isfinite(states_.position(i));
+    }
+    // A controlled position also runs the velocity PID, which needs velocity and its derivative.
+    if (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i))) {
+      valid = valid && std::isfinite(states_.velocity(i)) && std::isfinite(states_.acceleration(i));
+    }
+  }
+  return valid;
+}
+
+bool PositionControl::update(float dt) {
+  if (!(dt > 0.f) || !std::isfinite(dt) || !inputValid()) {
+    return false;
+  }
+  const Vec3 thr_prev = thr_sp_;
+  const Vec3 int_prev = vel_int_;
+  positionControl();
+  velocityControl(dt);
+  yawspeed_sp_ = std::isfinite(yawspeed_sp_) ? yawspeed_sp_ : 0.f;
+  yaw_sp_ = std::isfinite(yaw_sp_) ? yaw_sp_ : states_.yaw;
+  if (!acc_sp_.allFinite() || !thr_sp_.allFinite() || !vel_int_.allFinite()) {
+    thr_sp_ = thr_prev;
+    vel_int_ = int_prev;
+    return false;
+  }
+  return true;
+}
+
+void PositionControl::positionControl() {
+  // P on position; a NaN position setpoint gives NaN here and leaves the feed-forward velocity alone.
+  Vec3 vel_sp_position = (pos_sp_ - states_.position).cwiseProduct(gain_pos_p_);
+  addIfNotNan(vel_sp_, vel_sp_position);
+  setZeroIfNan(vel_sp_position);
+  // The part of the velocity that corrects the position error has priority over the feed-forward.
+  const Vec2 xy = control_math::constrainXY(vel_sp_position.head<2>(),
+                                            (vel_sp_ - vel_sp_position).head<2>(),
+                                            lim_vel_horizontal_);
+  vel_sp_.x() = xy.x();
+  vel_sp_.y() = xy.y();
+  vel_sp_.z() = clampf(vel_sp_.z(), -lim_vel_up_, lim_vel_down_);  // NaN stays NaN
+}
+
+void PositionControl::velocityControl(float dt) {
+  Vec3 vel_error = vel_sp_ - states_.velocity;
+  const Vec3 acc_sp_velocity = vel_error.cwiseProduct(gain_vel_p_) + vel_int_ -
+                               states_.acceleration.cwiseProduct(gain_vel_d_);
+  addIfNotNan(acc_sp_, acc_sp_velocity);
+
+  accelerationControl();
+
+  // Vertical anti-windup: freeze the integrator while the collective is at a limit and the error
+  // pushes further into it.
+  if ((thr_sp_.z() >= -lim_thr_min_ && vel_error.z() >= 0.f) ||
+      (thr_sp_.z() <= -lim_thr_max_ && vel_error.z() <= 0.f)) {
+    vel_error.z() = 0.f;
+  }
+
+  // Vertical thrust has priority, but a horizontal margin is kept.
+  const Vec2 thr_xy = thr_sp_.head<2>();
+  const float thr_xy_norm = thr_xy.norm();
+  const float thr_max_sq = lim_thr_max_ * lim_thr_max_;
+  const float xy_reserved = std::fmin(thr_xy_norm, lim_thr_xy_margin_);
+  const float thr_z_max = std::sqrt(std::fmax(thr_max_sq - xy_reserved * xy_reserved, 0.f));
+  thr_sp_.z() = std::fmax(thr_sp_.z(), -thr_z_max);
+  const float thr_xy_max_sq = thr_max_sq - thr_sp_.z() * thr_sp_.z();
+  float thr_xy_max = thr_xy_max_sq > 0.f ? std::sqrt(thr_xy_max_sq) : 0.f;
+  // Cutting the vertical part could lean the vector past the tilt limit (PX4 lets that happen);
+  // FullAct keeps the limit on the final vector too, since the strategies take its direction.
+  if (lim_tilt_ < kPi / 2.f - 1e-3f) {
+    thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(lim_tilt_));
+  }
+  if (thr_xy_norm > thr_xy_max) {
+    const Vec2 limited = thr_xy * (thr_xy_max / thr_xy_norm);
+    thr_sp_.x() = limited.x();
+    thr_sp_.y() = limited.y();
+  }
+
+  // Tracking anti-windup (Rundqwist 1990) on the horizontal integrator: feed back the part of the
+  // acceleration demand that the saturated thrust does not produce.
+  Vec2 thr_produced_xy = thr_sp_.head<2>();
+  if (isFinite(thr_xy_produced_) && thr_xy_produced_.squaredNorm() < thr_produced_xy.squaredNorm()) {
+    thr_produced_xy = thr_xy_produced_;  // cut further downstream (lateral limit, allocation)
+  }
+  const Vec2 acc_produced_xy = thr_produced_xy * (kGravity / hover_thrust_);
+  const Vec2 acc_sp_xy = acc_sp_.head<2>();
+  const Vec2 acc_limited_xy =
+      (acc_sp_xy.squaredNorm() > acc_produced_xy.squaredNorm()) ? acc_produced_xy : acc_sp_xy;
+  const float arw_gain = 2.f / gain_vel_p_.x();
+  vel_error.x() -= arw_gain * (acc_sp_xy.x() - acc_limited_xy.x());
+  vel_error.y() -= arw_gain * (acc_sp_xy.y() - acc_limited_xy.y());
+
+  setZeroIfNan(vel_error);  // axes without a velocity setpoint do not integrate
+  vel_int_ += vel_error.cwiseProduct(gain_vel_i_) * dt;
+  vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
+}
+
+void PositionControl::accelerationControl() {
+  // Planned thrust direction from the acceleration demand plus gravity, limited in tilt.
+  const float z_specific_force = -kGravity + acc_sp_.z();
+  // A demand to fall faster than gravity would point the thrust downward, which rotors cannot do:
+  // keep the direction in the upper half (PX4 with coupled acceleration could tilt arbitrarily here).
+  Vec3 body_z(-acc_sp_.x(), -acc_sp_.y(), std::fmax(-z_specific_force, 0.f));
+  const float n = body_z.norm();
+  body_z = (n > 1e-6f) ? Vec3(body_z / n) : Vec3(0.f, 0.f, 1.f);
+  control_math::limitTilt(body_z, Vec3(0.f, 0.f, 1.f), lim_tilt_);
+  // Hover thrust produces one g; the vertical demand is met along the planned direction, with at
+  // least the minimum collective thrust.
+  const float thrust_ned_z = acc_sp_.z() * (hover_thrust_ / kGravity) - hover_thrust_;
+  const float cos_ned_body = body_z.z();
+  const float collective = std::fmin(thrust_ned_z / cos_ned_body, -lim_thr_min_);
+  thr_sp_ = body_z * collective;
+}
+
+}  // namespace fullact

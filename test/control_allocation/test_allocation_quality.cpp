@@ -1,0 +1,285 @@
+// Quality of the allocation methods on 10,000 random infeasible demands for the paper hexarotor,
+// against the exact optimum of the prioritised problem. The problem: minimize the L1 error of
+// roll/pitch, then of yaw without making roll/pitch worse, then thrust z, then lateral thrust, over
+// commands in [u_min, 1]. The reference solves it in double with its own dense simplex (standard
+// form, Bland's rule, one LP per level with the earlier levels' optima as constraints), independent of
+// the library's bounded lexicographic simplex.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "airframe_files.hpp"
+#include "fullact/control_allocation/ControlAllocator.hpp"
+
+using namespace fullact;
+
+namespace {
+
+// min c.x s.t. T x = rhs, x >= 0, from a given feasible basis. Rows can be appended with their own
+// slack as basic variable (kept feasible by construction).
+class DenseSimplex {
+ public:
+  DenseSimplex(int cols) : n_(cols) {}
+  void addRow(const std::vector<double>& a, double rhs, int basic_col) {
+    std::vector<double> row(a);
+    row.push_back(rhs);
+    // Express in the current basis.
+    for (size_t i = 0; i < T_.size(); ++i) {
+      const double f = row[static_cast<size_t>(basis_[i])];
+      if (f != 0.0) {
+        for (int j = 0; j <= n_; ++j) {
+          row[static_cast<size_t>(j)] -= f * T_[i][static_cast<size_t>(j)];
+        }
+      }
+    }
+    const double piv = row[static_cast<size_t>(basic_col)];
+    for (double& v : row) {
+      v /= piv;
+    }
+    if (row[static_cast<size_t>(n_)] < -1e-9) {
+      throw std::runtime_error("appended row is infeasible");
+    }
+    T_.push_back(row);
+    basis_.push_back(basic_col);
+  }
+  double minimize(const std::vector<double>& c) {
+    const size_t m = T_.size();
+    for (int iter = 0; iter < 100000; ++iter) {
+      int enter = -1;
+      for (int j = 0; j < n_ && enter < 0; ++j) {
+        double rc = c[static_cast<size_t>(j)];
+        for (size_t i = 0; i < m; ++i) {
+          rc -= c[static_cast<size_t>(basis_[i])] * T_[i][static_cast<size_t>(j)];
+        }
+        if (rc < -1e-10) {
+          enter = j;
+        }
+      }
+      if (enter < 0) {
+        double f = 0.0;
+        for (size_t i = 0; i < m; ++i) {
+          f += c[static_cast<size_t>(basis_[i])] * T_[i][static_cast<size_t>(n_)];
+        }
+        return f;
+      }
+      int leave = -1;
+      double best = 0.0;
+      for (size_t i = 0; i < m; ++i) {
+        const double a = T_[i][static_cast<size_t>(enter)];
+        if (a > 1e-12) {
+          const double r = T_[i][static_cast<size_t>(n_)] / a;
+          if (leave < 0 || r < best - 1e-15 ||
+              (r <= best + 1e-15 && basis_[i] < basis_[static_cast<size_t>(leave)])) {
+            leave = static_cast<int>(i);
+            best = r;
+          }
+        }
+      }
+      if (leave < 0) {
+        throw std::runtime_error("unbounded");
+      }
+      auto& pr = T_[static_cast<size_t>(leave)];
+      const double piv = pr[static_cast<size_t>(enter)];
+      for (double& v : pr) {
+        v /= piv;
+      }
+      for (size_t i = 0; i < m; ++i) {
+        if (static_cast<int>(i) == leave) {
+          continue;
+        }
+        const double f = T_[i][static_cast<size_t>(enter)];
+        if (f != 0.0) {
+          for (int j = 0; j <= n_; ++j) {
+            T_[i][static_cast<size_t>(j)] -= f * pr[static_cast<size_t>(j)];
+          }
+        }
+      }
+      basis_[static_cast<size_t>(leave)] = enter;
+    }
+    throw std::runtime_error("no convergence");
+  }
+
+ private:
+  int n_;
+  std::vector<std::vector<double>> T_;
+  std::vector<int> basis_;
+};
+
+// Per-level optimal L1 errors for demand d. Level of each axis as the default priority.
+std::array<double, 4> referenceOptimum(const Effectiveness& eff, const Eigen::Matrix<double, 6, 1>& d,
+                                       const int (&level)[6]) {
+  const int n = eff.rotorCount();
+  const Eigen::Matrix<double, 6, kMaxRotors> B = eff.matrix().cast<double>();
+  // Columns: v (n, u = lo + v), p (6), q (6), s (n, box slack), t (4, level slack).
+  const int cv = 0;
+  const int cp = n;
+  const int cq = n + 6;
+  const int cs = n + 12;
+  const int ct = 2 * n + 12;
+  const int ncols = 2 * n + 16;
+  DenseSimplex lp(ncols);
+  for (int i = 0; i < 6; ++i) {
+    std::vector<double> a(static_cast<size_t>(ncols), 0.0);
+    double r = d(i);
+    for (int j = 0; j < n; ++j) {
+      a[static_cast<size_t>(cv + j)] = B(i, j);
+      r -= B(i, j) * static_cast<double>(eff.uMin()(j));
+    }
+    a[static_cast<size_t>(cp + i)] = -1.0;
+    a[static_cast<size_t>(cq + i)] = 1.0;
+    lp.addRow(a, r, r >= 0 ? cq + i : cp + i);
+  }
+  for (int j = 0; j < n; ++j) {
+    std::vector<double> a(static_cast<size_t>(ncols), 0.0);
+    a[static_cast<size_t>(cv + j)] = 1.0;
+    a[static_cast<size_t>(cs + j)] = 1.0;
+    lp.addRow(a, static_cast<double>(eff.uMax()(j) - eff.uMin()(j)), cs + j);
+  }
+  std::array<double, 4> opt{};
+  for (int k = 0; k < 4; ++k) {
+    std::vector<double> c(static_cast<size_t>(ncols), 0.0);
+    for (int i = 0; i < 6; ++i) {
+      if (level[i] == k) {
+        c[static_cast<size_t>(cp + i)] = 1.0;
+        c[static_cast<size_t>(cq + i)] = 1.0;
+      }
+    }
+    opt[static_cast<size_t>(k)] = lp.minimize(c);
+    c[static_cast<size_t>(ct + k)] = 1.0;
+    lp.addRow(c, opt[static_cast<size_t>(k)] + 1e-9, ct + k);
+  }
+  return opt;
+}
+
+struct Stats {
+  double sum[4]{};
+  double max[4]{};
+  double ang_sum{0};
+  double accel_sum{0};  // |J^-1 torque error|, rad/s^2
+  double accel_max{0};
+  void add(const std::array<double, 4>& e) {
+    for (int k = 0; k < 4; ++k) {
+      sum[k] += e[static_cast<size_t>(k)];
+      max[k] = std::max(max[k], e[static_cast<size_t>(k)]);
+    }
+    ang_sum += e[0] + e[1];
+  }
+};
+
+}  // namespace
+
+TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
+  const Effectiveness eff = test::loadEffectiveness("paper_hexa.params");
+  test::ParamMap params = test::readParams("paper_hexa.params");
+  const Eigen::Vector3d inertia(params["SIH_IXX"], params["SIH_IYY"], params["SIH_IZZ"]);
+  const double torque_scale = static_cast<double>(eff.torqueScale());
+  const int level[6] = {0, 0, 1, 3, 3, 2};  // default CA_PRIO
+  ControlAllocator alloc;
+  ASSERT_TRUE(alloc.setEffectiveness(eff));
+  ASSERT_EQ(alloc.levelOf(kYaw), 1);
+
+  const AllocationMethod methods[3] = {AllocationMethod::Prioritized,
+                                       AllocationMethod::PseudoInverseClip,
+                                       AllocationMethod::SequentialDesaturation};
+  Stats stats[3];
+  Stats opt_stats;
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  std::uniform_real_distribution<float> Z(0.05f, 1.05f);
+  int samples = 0;
+  int tried = 0;
+  int worst_iterations = 0;
+  double worst_ang_excess = 0.0;
+  while (samples < 10000) {
+    ++tried;
+    const Vec3 torque(0.25f * U(rng), 0.25f * U(rng), 0.12f * U(rng));
+    const Vec3 thrust(0.35f * U(rng), 0.35f * U(rng), -Z(rng));
+    Eigen::Matrix<double, 6, 1> d;
+    d.head<3>() = torque.cast<double>();
+    d.tail<3>() = thrust.cast<double>();
+    const std::array<double, 4> opt = referenceOptimum(eff, d, level);
+    if (opt[0] + opt[1] + opt[2] + opt[3] < 1e-6) {
+      continue;  // feasible: not part of this comparison
+    }
+    ++samples;
+    opt_stats.add(opt);
+    std::array<double, 4> errors[3];
+    for (int m = 0; m < 3; ++m) {
+      alloc.setMethod(methods[m]);
+      const AllocationOutput o = alloc.allocate(torque, thrust);
+      std::array<double, 4>& e = errors[m];
+      e = {};
+      for (int r = 0; r < 3; ++r) {
+        e[static_cast<size_t>(level[r])] += std::fabs(d(r) - static_cast<double>(o.torque_achieved(r)));
+        e[static_cast<size_t>(level[r + 3])] +=
+            std::fabs(d(r + 3) - static_cast<double>(o.thrust_achieved(r)));
+      }
+      stats[m].add(e);
+      const Eigen::Vector3d accel_err =
+          (d.head<3>() - o.torque_achieved.cast<double>()).cwiseQuotient(inertia) * torque_scale;
+      stats[m].accel_sum += accel_err.norm();
+      stats[m].accel_max = std::max(stats[m].accel_max, accel_err.norm());
+      if (m == 0) {
+        worst_iterations = std::max(worst_iterations, o.iterations);
+        // Within 1 % of the optimum on the angular part (roll/pitch, yaw), per sample; 1e-5 of
+        // float round-off allowed.
+        const double ang = e[0] + e[1];
+        const double ang_opt = opt[0] + opt[1];
+        EXPECT_LE(ang, 1.01 * ang_opt + 1e-5) << "sample " << samples;
+        EXPECT_LE(e[0], 1.01 * opt[0] + 1e-5) << "sample " << samples;
+        worst_ang_excess = std::max(worst_ang_excess, ang - ang_opt);
+      }
+    }
+    // Per sample, ours is lexicographically no worse than either baseline: at the first priority
+    // class where they differ (beyond round-off), ours has the smaller error.
+    for (int m = 1; m < 3; ++m) {
+      for (int k = 0; k < 4; ++k) {
+        const double a = errors[0][static_cast<size_t>(k)];
+        const double b = errors[m][static_cast<size_t>(k)];
+        if (std::fabs(a - b) > 1e-5) {
+          EXPECT_LT(a, b) << "sample " << samples << " method " << m << " class " << k;
+          break;
+        }
+      }
+    }
+    if (::testing::Test::HasFailure()) {
+      return;
+    }
+  }
+  const char* names[3] = {"prioritized", "pinv+clip", "seq. desaturation"};
+  const char* classes[4] = {"roll/pitch", "yaw", "thrust z", "lateral"};
+  std::printf("%d infeasible demands (of %d drawn), mean L1 error per axis class [normalized]:\n",
+              samples, tried);
+  std::printf("%-20s", "method");
+  for (const char* c : classes) {
+    std::printf(" %12s", c);
+  }
+  std::printf(" %12s %12s %14s %14s\n", "angular", "max ang.", "ang.acc rad/s2", "max ang.acc");
+  auto row = [&](const char* name, const Stats& s) {
+    std::printf("%-20s", name);
+    for (int k = 0; k < 4; ++k) {
+      std::printf(" %12.6f", s.sum[k] / samples);
+    }
+    std::printf(" %12.6f %12.6f %14.3f %14.3f\n", s.ang_sum / samples, std::max(s.max[0], s.max[1]),
+                s.accel_sum / samples, s.accel_max);
+  };
+  row("optimum (reference)", opt_stats);  // (no commands, so no acceleration column)
+  for (int m = 0; m < 3; ++m) {
+    row(names[m], stats[m]);
+  }
+  std::printf("worst angular excess over the optimum: %.3g; most simplex pivots: %d\n",
+              worst_ang_excess, worst_iterations);
+
+  // Aggregate: ours within 1 % of the optimum on the angular part, and at least as good as both
+  // baselines on every priority class that ranks above lateral thrust; lateral thrust is what the
+  // priority gives away, so it is only reported (see docs/performance_allocation.md).
+  EXPECT_LE(stats[0].ang_sum, 1.01 * opt_stats.ang_sum + 1e-6 * samples);
+  for (int m = 1; m < 3; ++m) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(stats[0].sum[k], stats[m].sum[k]) << names[m] << " " << classes[k];
+    }
+  }
+}

@@ -1,0 +1,202 @@
+// ControlAllocator: exact reproduction when feasible, priorities, bounds, flags, bad input.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "airframe_files.hpp"
+#include "fullact/control_allocation/ControlAllocator.hpp"
+
+using namespace fullact;
+
+namespace {
+
+const char* const kAllAirframes[] = {"paper_hexa.params", "hexa_x_tilt.params", "hexa_x.params",
+                                     "quad_x.params",     "quad_tilt.params",   "omni_octo.params"};
+const AllocationMethod kMethods[] = {AllocationMethod::PseudoInverseClip,
+                                     AllocationMethod::SequentialDesaturation,
+                                     AllocationMethod::Prioritized};
+
+ControlAllocator makeAllocator(const char* file, AllocationMethod m = AllocationMethod::Prioritized) {
+  ControlAllocator a;
+  EXPECT_TRUE(a.setEffectiveness(test::loadEffectiveness(file)));
+  a.setMethod(m);
+  return a;
+}
+
+Eigen::Matrix<float, 6, 1> wrenchOf(const AllocationOutput& o) {
+  Eigen::Matrix<float, 6, 1> w;
+  w.head<3>() = o.torque_achieved;
+  w.tail<3>() = o.thrust_achieved;
+  return w;
+}
+
+}  // namespace
+
+// Any wrench made by commands inside the limits is reproduced to 1e-5, on every airframe.
+TEST(ControlAllocator, FeasibleDemandsAreReproducedExactly) {
+  for (const char* file : kAllAirframes) {
+    ControlAllocator a = makeAllocator(file);
+    const Effectiveness& eff = a.effectiveness();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> U(0.f, 1.f);
+    float worst = 0.f;
+    for (int k = 0; k < 10000; ++k) {
+      Effectiveness::RotorVector u = Effectiveness::RotorVector::Zero();
+      for (int i = 0; i < eff.rotorCount(); ++i) {
+        u(i) = eff.uMin()(i) + (eff.uMax()(i) - eff.uMin()(i)) * U(rng);
+      }
+      const Eigen::Matrix<float, 6, 1> d = eff.matrix() * u;
+      const AllocationOutput o = a.allocate(d.head<3>(), d.tail<3>());
+      const float err = (wrenchOf(o) - d).cwiseAbs().maxCoeff();
+      worst = err > worst ? err : worst;
+      EXPECT_FALSE(o.saturated) << file << " sample " << k << " err " << err;
+      for (int i = 0; i < eff.rotorCount(); ++i) {
+        ASSERT_GE(o.u[static_cast<size_t>(i)], eff.uMin()(i)) << file;
+        ASSERT_LE(o.u[static_cast<size_t>(i)], eff.uMax()(i)) << file;
+      }
+      if (::testing::Test::HasFailure()) {
+        return;
+      }
+    }
+    EXPECT_LT(worst, 1e-5f) << file;
+  }
+}
+
+TEST(ControlAllocator, HoverOnThePaperHexaIsEvenAndAllMethodsAgree) {
+  for (AllocationMethod m : kMethods) {
+    ControlAllocator a = makeAllocator("paper_hexa.params", m);
+    const AllocationOutput o = a.allocate(Vec3::Zero(), Vec3(0.f, 0.f, -0.5316f));
+    EXPECT_EQ(o.count, 6);
+    for (int i = 0; i < 6; ++i) {
+      // Normalized thrust 1 = all rotors at 1, so hover thrust h needs u = h on every rotor.
+      EXPECT_NEAR(o.u[static_cast<size_t>(i)], 0.5316f, 1e-5f);
+    }
+    for (int i = 6; i < kMaxRotors; ++i) {
+      EXPECT_EQ(o.u[static_cast<size_t>(i)], 0.f);
+    }
+    EXPECT_FALSE(o.saturated);
+  }
+}
+
+// Lateral thrust beyond the attainable set: the prioritised method keeps torque and normal thrust
+// exactly and gives up lateral thrust only, flagging the lateral axis in the right direction.
+TEST(ControlAllocator, LateralGivesWayFirst) {
+  ControlAllocator a = makeAllocator("paper_hexa.params");
+  const Vec3 torque(0.02f, -0.01f, 0.005f);
+  const Vec3 thrust(0.6f, 0.f, -0.5f);
+  const AllocationOutput o = a.allocate(torque, thrust);
+  EXPECT_TRUE(o.saturated);
+  EXPECT_LT((o.torque_achieved - torque).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_NEAR(o.thrust_achieved.z(), -0.5f, 1e-5f);
+  EXPECT_GT(o.thrust_achieved.x(), 0.05f);
+  EXPECT_LT(o.thrust_achieved.x(), 0.6f);
+  EXPECT_TRUE(o.saturation_positive[kThrustX]);
+  EXPECT_FALSE(o.saturation_negative[kThrustX]);
+  for (int axis : {kRoll, kPitch, kYaw, kThrustZ}) {
+    EXPECT_FALSE(o.saturation_positive[static_cast<size_t>(axis)]) << axis;
+    EXPECT_FALSE(o.saturation_negative[static_cast<size_t>(axis)]) << axis;
+  }
+  EXPECT_NEAR(o.unallocated_thrust.x(), 0.6f - o.thrust_achieved.x(), 1e-6f);
+
+  // PX4's sequential desaturation does not desaturate lateral thrust: it loses torque instead.
+  a.setMethod(AllocationMethod::SequentialDesaturation);
+  const AllocationOutput p = a.allocate(torque, thrust);
+  EXPECT_GT((p.torque_achieved - torque).cwiseAbs().maxCoeff(), 1e-3f);
+}
+
+// Full thrust demanded with a roll torque: thrust z gives way before roll and yaw.
+TEST(ControlAllocator, ThrustGivesWayBeforeTorque) {
+  ControlAllocator a = makeAllocator("paper_hexa.params");
+  const Vec3 torque(0.05f, 0.f, 0.02f);
+  const AllocationOutput o = a.allocate(torque, Vec3(0.f, 0.f, -1.f));
+  EXPECT_LT((o.torque_achieved - torque).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_GT(o.thrust_achieved.z(), -1.f + 1e-3f);
+  EXPECT_TRUE(o.saturation_negative[kThrustZ]);  // asked for more negative z than achieved
+  EXPECT_FALSE(o.saturation_positive[kThrustZ]);
+
+  // With thrust z ranked above yaw, yaw gives way instead when both cannot hold.
+  a.setPriority(AllocationPriority::RollPitchThrustYawLateral);
+  const AllocationOutput q = a.allocate(Vec3(0.f, 0.f, 0.3f), Vec3(0.f, 0.f, -0.9f));
+  EXPECT_NEAR(q.thrust_achieved.z(), -0.9f, 1e-5f);
+  EXPECT_LT(q.torque_achieved.z(), 0.3f - 1e-3f);
+  a.setPriority(AllocationPriority::RollPitchYawThrustLateral);
+  const AllocationOutput r = a.allocate(Vec3(0.f, 0.f, 0.3f), Vec3(0.f, 0.f, -0.9f));
+  EXPECT_GT(r.torque_achieved.z(), q.torque_achieved.z() + 1e-3f);
+  EXPECT_GT(r.thrust_achieved.z(), -0.9f + 1e-3f);
+}
+
+TEST(ControlAllocator, EveryMethodRespectsTheLimitsAndReportsTheTruth) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  for (const char* file : kAllAirframes) {
+    for (AllocationMethod m : kMethods) {
+      ControlAllocator a = makeAllocator(file, m);
+      const Effectiveness& eff = a.effectiveness();
+      for (int k = 0; k < 2000; ++k) {
+        const Vec3 t(0.4f * U(rng), 0.4f * U(rng), 0.3f * U(rng));
+        const Vec3 f(0.5f * U(rng), 0.5f * U(rng), -0.6f + 0.6f * U(rng));
+        const AllocationOutput o = a.allocate(t, f);
+        Effectiveness::RotorVector u = Effectiveness::RotorVector::Zero();
+        for (int i = 0; i < eff.rotorCount(); ++i) {
+          u(i) = o.u[static_cast<size_t>(i)];
+          ASSERT_GE(u(i), eff.uMin()(i));
+          ASSERT_LE(u(i), eff.uMax()(i));
+        }
+        const Eigen::Matrix<float, 6, 1> w = eff.matrix() * u;
+        ASSERT_LT((w - wrenchOf(o)).cwiseAbs().maxCoeff(), 1e-6f);
+        Eigen::Matrix<float, 6, 1> d;
+        d.head<3>() = t;
+        d.tail<3>() = f;
+        for (int r = 0; r < 6; ++r) {
+          const float e = d(r) - w(r);
+          ASSERT_EQ(o.saturation_positive[static_cast<size_t>(r)],
+                    e > ControlAllocator::kSaturationTolerance);
+          ASSERT_EQ(o.saturation_negative[static_cast<size_t>(r)],
+                    e < -ControlAllocator::kSaturationTolerance);
+        }
+      }
+    }
+  }
+}
+
+// Underactuated airframe: lateral thrust cannot be made; the prioritised method still reproduces
+// torque and normal thrust exactly and flags lateral.
+TEST(ControlAllocator, FlatHexaDropsOnlyLateralThrust) {
+  ControlAllocator a = makeAllocator("hexa_x.params");
+  const Vec3 t(0.03f, -0.02f, 0.01f);
+  const AllocationOutput o = a.allocate(t, Vec3(0.1f, -0.1f, -0.5f));
+  EXPECT_LT((o.torque_achieved - t).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_NEAR(o.thrust_achieved.z(), -0.5f, 1e-5f);
+  EXPECT_NEAR(o.thrust_achieved.x(), 0.f, 1e-6f);
+  EXPECT_TRUE(o.saturation_positive[kThrustX]);
+  EXPECT_TRUE(o.saturation_negative[kThrustY]);
+}
+
+TEST(ControlAllocator, BadInput) {
+  ControlAllocator a;
+  // No effectiveness yet: zeros, nothing saturated claimed.
+  const AllocationOutput none = a.allocate(Vec3(0.1f, 0.f, 0.f), Vec3(0.f, 0.f, -0.5f));
+  EXPECT_EQ(none.count, 0);
+  EXPECT_FALSE(a.setEffectiveness(Effectiveness{}));
+
+  a = makeAllocator("paper_hexa.params");
+  EXPECT_FALSE(a.setMethod(3));
+  EXPECT_FALSE(a.setMethod(-1));
+  EXPECT_EQ(a.method(), AllocationMethod::Prioritized);
+  EXPECT_TRUE(a.setMethod(1));
+  EXPECT_EQ(a.method(), AllocationMethod::SequentialDesaturation);
+  EXPECT_FALSE(a.setPriority(4));
+  EXPECT_EQ(a.priority(), AllocationPriority::RollPitchYawThrustLateral);
+
+  // NaN components are "no demand" on that axis.
+  for (AllocationMethod m : kMethods) {
+    a.setMethod(m);
+    const AllocationOutput o = a.allocate(Vec3(std::nanf(""), 0.f, INFINITY),
+                                          Vec3(0.f, std::nanf(""), -0.5f));
+    const AllocationOutput ref = a.allocate(Vec3::Zero(), Vec3(0.f, 0.f, -0.5f));
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_TRUE(std::isfinite(o.u[static_cast<size_t>(i)]));
+      EXPECT_FLOAT_EQ(o.u[static_cast<size_t>(i)], ref.u[static_cast<size_t>(i)]);
+    }
+  }
+}

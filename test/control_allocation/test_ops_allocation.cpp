@@ -1,0 +1,111 @@
+// fullact_eval's allocation ops and its .params reader (boards/eval/ops_allocation.cpp).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "ops_allocation.hpp"
+
+using nlohmann::json;
+
+namespace {
+
+const std::string kHexa = std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params";
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const json& line) {
+  try {
+    fullact::eval::evalAllocationOp(line);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(OpsAllocation, AllocateHoverAndLateral) {
+  const json out = fullact::eval::evalAllocationOp(
+      {{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0, -72.83}}, {"moment_Nm", {0, 0, 0}}});
+  ASSERT_EQ(out["u"].size(), 6u);
+  for (const auto& u : out["u"]) {
+    EXPECT_NEAR(u.get<double>(), 72.83 / 136.997, 1e-4);
+  }
+  EXPECT_NEAR(out["force_N"][2].get<double>(), -72.83, 1e-3);
+  EXPECT_FALSE(out["saturated"].get<bool>());
+
+  // 30 N sideways is beyond the 18.5..22.3 N the airframe has: lateral gives way, moment stays 0.
+  const json sat = fullact::eval::evalAllocationOp({{"op", "allocate"},
+                                                    {"airframe", kHexa},
+                                                    {"force_N", {30, 0, -72.83}},
+                                                    {"moment_Nm", {0, 0, 0}},
+                                                    {"method", "prioritized"}});
+  EXPECT_TRUE(sat["saturated"].get<bool>());
+  EXPECT_NEAR(sat["force_N"][2].get<double>(), -72.83, 1e-3);
+  EXPECT_GT(sat["force_N"][0].get<double>(), 18.0);
+  EXPECT_LT(sat["force_N"][0].get<double>(), 22.4);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(sat["moment_Nm"][static_cast<size_t>(i)].get<double>(), 0.0, 1e-3);
+  }
+
+  const json lim = fullact::eval::evalAllocationOp({{"op", "lateral_limit"},
+                                                    {"airframe", kHexa},
+                                                    {"normal_force_N", 72.83},
+                                                    {"direction", 3.14159265358979}});
+  EXPECT_NEAR(lim["lateral_max_N"].get<double>(), 18.52, 0.01 * 18.52);
+}
+
+TEST(OpsAllocation, BadLinesNameTheProblem) {
+  EXPECT_NE(errorOf({{"op", "allocate"}, {"force_N", {0, 0, 0}}, {"moment_Nm", {0, 0, 0}}})
+                .find("airframe"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0}}, {"moment_Nm", {0, 0, 0}}})
+                .find("force_N"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"op", "allocate"},
+                     {"airframe", kHexa},
+                     {"force_N", {0, 0, 0}},
+                     {"moment_Nm", {0, 0, 0}},
+                     {"method", "magic"}})
+                .find("method"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"op", "lateral_limit"}, {"airframe", kHexa}, {"direction", 0}})
+                .find("normal_force_N"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"op", "spin"}, {"airframe", kHexa}}).find("op"), std::string::npos);
+  EXPECT_NE(errorOf({{"op", "lateral_limit"}, {"airframe", "/nonexistent.params"},
+                     {"normal_force_N", 1}, {"direction", 0}})
+                .find("cannot open"),
+            std::string::npos);
+}
+
+TEST(OpsAllocation, MalformedFilesAreRefusedWithTheLine) {
+  using fullact::eval::readAirframeFile;
+  using fullact::eval::readParamsFile;
+  EXPECT_THROW(readParamsFile(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n")), std::invalid_argument);
+  try {
+    readParamsFile(writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readParamsFile(writeTemp("c.params", "1\t1\tX\t1\t9\n1\t1\tX\t2\t9\n")),
+               std::invalid_argument);
+  EXPECT_THROW(readParamsFile(writeTemp("d.params", "1\t1\tX\tnan\t9\n")), std::invalid_argument);
+  // Well-formed but geometrically wrong: the validation message comes through.
+  try {
+    readAirframeFile(writeTemp("e.params", "1\t1\tCA_ROTOR_COUNT\t13\t6\n"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  }
+  const auto m = readParamsFile(kHexa);
+  EXPECT_DOUBLE_EQ(m.at("CA_ROTOR_COUNT"), 6.0);
+  EXPECT_EQ(readAirframeFile(kHexa).count, 6);
+}

@@ -1,0 +1,326 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "fullact/flight_controller/FlightController.hpp"
+#include "rigid_body.hpp"
+
+using namespace fullact;
+using fullact::test::RigidBody;
+
+namespace {
+
+constexpr uint64_t kStepUs = 1000;  // the board calls at the 1 kHz rate loop
+
+struct Sim {
+  explicit Sim(const char* airframe = "paper_hexa.params") : fc(params) {
+    EXPECT_TRUE(test::loadAirframe(params, airframe)) << airframe;
+    body.fromParameters(params);
+  }
+  bool init() { return fc.init().ok; }
+  // Runs for `seconds`; calls check(out) after each step if given.
+  template <typename F>
+  void run(double seconds, F&& check) {
+    const int n = static_cast<int>(seconds * 1e6 / static_cast<double>(kStepUs));
+    for (int k = 0; k < n; ++k) {
+      const FlightControllerOutput& out = fc.update(t_us, body.state());
+      check(out);
+      body.step(fc.effectiveness(), out, static_cast<double>(kStepUs) * 1e-6);
+      t_us += kStepUs;
+    }
+  }
+  void run(double seconds) {
+    run(seconds, [](const FlightControllerOutput&) {});
+  }
+  // Arm, take off, and wait until Flying (at most 20 s).
+  bool takeoff() {
+    if (!fc.arm().ok) return false;
+    run(0.5);
+    if (!fc.takeoff().ok) return false;
+    for (int k = 0; k < 200 && fc.state() != FlightState::Flying; ++k) run(0.1);
+    return fc.state() == FlightState::Flying;
+  }
+  Eigen::Vector3d error(const Vec3& target) const { return body.position - target.cast<double>(); }
+
+  ParameterStore params;
+  FlightController fc;
+  RigidBody body;
+  uint64_t t_us{1000000};
+};
+
+TrajectorySetpoint positionSetpoint(const Vec3& p, float yaw = 0.f) {
+  TrajectorySetpoint sp;
+  sp.position = p;
+  sp.yaw = yaw;
+  return sp;
+}
+
+}  // namespace
+
+TEST(FlightController, RefusesWithoutGeometry) {
+  ParameterStore p;  // CA_ROTOR_COUNT = 0
+  FlightController fc(p);
+  EXPECT_FALSE(fc.init().ok);
+  EXPECT_FALSE(fc.arm().ok);
+  const FlightControllerOutput& out = fc.update(1000, VehicleState{});
+  EXPECT_TRUE(out.flags & kFcNotInitialized);
+  for (float u : out.u) EXPECT_EQ(u, 0.f);
+}
+
+TEST(FlightController, DisarmedZeroArmedIdle) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  EXPECT_EQ(s.fc.state(), FlightState::Disarmed);
+  const FlightControllerOutput out0 = s.fc.update(1000, s.body.state());
+  EXPECT_EQ(out0.count, 6);
+  for (float u : out0.u) EXPECT_EQ(u, 0.f);
+  EXPECT_FALSE(s.fc.takeoff().ok);  // must arm first
+  ASSERT_TRUE(s.fc.arm().ok);
+  EXPECT_FALSE(s.fc.arm().ok);
+  const FlightControllerOutput out1 = s.fc.update(2000, s.body.state());
+  for (int i = 0; i < 6; ++i) EXPECT_FLOAT_EQ(out1.u[static_cast<size_t>(i)], 0.0225f);
+  for (int i = 6; i < kMaxRotors; ++i) EXPECT_EQ(out1.u[static_cast<size_t>(i)], 0.f);
+  EXPECT_FALSE(s.fc.land().ok);
+  s.fc.disarm();
+  const FlightControllerOutput out2 = s.fc.update(3000, s.body.state());
+  for (float u : out2.u) EXPECT_EQ(u, 0.f);
+  EXPECT_FALSE(out2.flags & kFcUnderactuated);
+}
+
+// Loop rates: 1 kHz calls run position at FA_POS_LOOP_HZ, attitude at FA_ATT_LOOP_HZ, rate every call.
+TEST(FlightController, MultiRateScheduling) {
+  for (float pos_hz : {50.f, 60.f, 100.f}) {
+    Sim s;
+    ASSERT_TRUE(s.params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz).ok);
+    ASSERT_TRUE(s.params.setFloat(ParamId::FA_ATT_LOOP_HZ, 250.f).ok);
+    ASSERT_TRUE(s.init());
+    ASSERT_TRUE(s.takeoff());
+    int pos = 0, att = 0, rate = 0;
+    s.run(2.0, [&](const FlightControllerOutput& o) {
+      pos += (o.flags & kFcRanPosition) ? 1 : 0;
+      att += (o.flags & kFcRanAttitude) ? 1 : 0;
+      rate += (o.flags & kFcRanRate) ? 1 : 0;
+    });
+    EXPECT_NEAR(pos, 2.0 * pos_hz, 1.0) << pos_hz;
+    EXPECT_NEAR(att, 500, 1);
+    EXPECT_EQ(rate, 2000);
+  }
+}
+
+TEST(FlightController, TakeoffHoverAndLand) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  s.run(8.0);
+  const Vec3 target(0.f, 0.f, -2.5f);  // MIS_TAKEOFF_ALT above the arming point
+  EXPECT_LT(s.error(target).norm(), 0.05);
+  EXPECT_LT(s.body.velocity.norm(), 0.05);
+  // Hovering thrust equals the hover thrust of the airframe file.
+  EXPECT_NEAR(-s.fc.output().thrust_ned.z(), 0.5316f, 0.01f);
+  ASSERT_TRUE(s.fc.land().ok);
+  bool saw_landing = false;
+  for (int k = 0; k < 300 && s.fc.state() != FlightState::Disarmed; ++k) {
+    saw_landing |= s.fc.state() == FlightState::Landing;
+    s.run(0.1);
+  }
+  EXPECT_TRUE(saw_landing);
+  EXPECT_EQ(s.fc.state(), FlightState::Disarmed);
+  EXPECT_NEAR(s.body.position.z(), 0.0, 1e-9);
+  for (float u : s.fc.output().u) EXPECT_EQ(u, 0.f);
+}
+
+// Hover and a position step converge with each attitude strategy; the strategies show their
+// character on the way (zero-tilt stays level, full-tilt leans).
+class StrategyTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(StrategyTest, HoverAndStepConverge) {
+  const int mode = GetParam();
+  Sim s;
+  ParamId att_mode{};
+  ASSERT_TRUE(findParam("FA_ATT_MODE", &att_mode));
+  ASSERT_TRUE(s.params.setInt(att_mode, mode).ok);
+  ASSERT_TRUE(s.params.setByName("FA_TILT_ANG", 3.f).ok);
+  ASSERT_TRUE(s.params.setByName("FA_TILT_DIR", 45.f).ok);
+  ASSERT_TRUE(s.params.setByName("FA_ROLL", 2.f).ok);
+  ASSERT_TRUE(s.params.setByName("FA_PITCH", -2.f).ok);
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  s.run(6.0);
+  const Vec3 hover(0.f, 0.f, -2.5f);
+  EXPECT_LT(s.error(hover).norm(), 0.05) << "mode " << mode;
+
+  const Vec3 target(2.f, 1.f, -3.f);
+  TrajectorySetpoint sp = positionSetpoint(target, 0.3f);
+  if (mode == 5) sp.attitude = quatFromEuler(deg2rad(3.f), 0.f, 0.3f);  // full pose
+  s.fc.setSetpoint(sp);
+  float max_tilt = 0.f;
+  s.run(25.0, [&](const FlightControllerOutput& o) {
+    EXPECT_TRUE(o.u[0] >= 0.f && o.u[0] <= 1.f);
+    EXPECT_FALSE(o.flags & kFcSetpointInvalid);
+    max_tilt = std::fmax(max_tilt, o.attitude_sp.tilt().angle);
+  });
+  EXPECT_LT(s.error(target).norm(), 0.05) << "mode " << mode;
+  EXPECT_LT(s.body.velocity.norm(), 0.05) << "mode " << mode;
+  const Vec3 e = eulerFromQuat(s.body.attitude.cast<float>());
+  EXPECT_NEAR(wrapPi(e.z() - 0.3f), 0.f, deg2rad(1.f)) << "mode " << mode;
+  EXPECT_EQ(static_cast<int>(s.fc.output().attitude_sp.strategy), mode);
+  const float tilt_now = tiltOf(s.body.attitude.cast<float>()).angle;
+  switch (mode) {
+    case 0:  // full-tilt leans into the step
+      EXPECT_GT(max_tilt, deg2rad(5.f));
+      EXPECT_LT(tilt_now, deg2rad(0.5f));
+      break;
+    case 2:  // zero-tilt stays level throughout
+      EXPECT_LT(max_tilt, deg2rad(0.01f));
+      EXPECT_LT(tilt_now, deg2rad(0.2f));
+      break;
+    case 3:  // fixed-tilt holds its tilt
+      EXPECT_NEAR(tilt_now, deg2rad(3.f), deg2rad(0.2f));
+      break;
+    case 4:
+      EXPECT_NEAR(e.x(), deg2rad(2.f), deg2rad(0.2f));
+      EXPECT_NEAR(e.y(), deg2rad(-2.f), deg2rad(0.2f));
+      break;
+    case 5:
+      EXPECT_NEAR(e.x(), deg2rad(3.f), deg2rad(0.2f));
+      break;
+    default:
+      break;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllAttitudeStrategies, StrategyTest, ::testing::Range(0, 6));
+
+// Switching FA_ATT_MODE and FA_THR_MODE in flight: taken up at the next update, the attitude setpoint
+// never steps faster than FA_SW_RATE, and the vehicle keeps its position.
+TEST(FlightController, StrategySwitchInFlightIsBumpless) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  TrajectorySetpoint sp;  // constant sideways acceleration demand: full-tilt leans, zero-tilt not
+  sp.position = Vec3(0.f, 0.f, -2.5f);
+  s.body.wind_force = Eigen::Vector3d(8.0, 0.0, 0.0);  // needs a lateral force to hold position
+  s.fc.setSetpoint(sp);
+  s.run(10.0);
+  const float tilt_before = s.fc.output().attitude_sp.tilt().angle;
+  EXPECT_GT(tilt_before, deg2rad(3.f));
+  ParamId att_mode{}, thr_mode{};
+  ASSERT_TRUE(findParam("FA_ATT_MODE", &att_mode));
+  ASSERT_TRUE(findParam("FA_THR_MODE", &thr_mode));
+  ASSERT_TRUE(s.params.setInt(att_mode, 2).ok);  // zero-tilt
+  ASSERT_TRUE(s.params.setInt(thr_mode, 2).ok);
+  Quat last = s.fc.output().attitude_sp.q;
+  float max_step = 0.f;
+  s.run(10.0, [&](const FlightControllerOutput& o) {
+    if (o.flags & kFcRanAttitude) {
+      max_step = std::fmax(max_step, angleBetween(last, o.attitude_sp.q));
+      last = o.attitude_sp.q;
+    }
+  });
+  EXPECT_EQ(s.fc.output().attitude_sp.strategy, AttitudeStrategy::ZeroTilt);
+  EXPECT_LT(s.fc.output().attitude_sp.tilt().angle, deg2rad(0.01f));
+  // 30 deg/s at 250 Hz.
+  EXPECT_LE(max_step, deg2rad(30.f) / 250.f * 1.05f);
+  EXPECT_LT(s.error(Vec3(0.f, 0.f, -2.5f)).norm(), 0.05);
+}
+
+TEST(FlightController, RefusedParameterKeepsOldValue) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  s.run(5.0);
+  // Each value is within its own bounds, but together the hover thrust lies below the minimum: the
+  // minimum (consistent with the hover thrust in force) is taken, the new hover thrust refused.
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_MIN, 0.45f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_HOVER, 0.4f).ok);
+  s.run(0.01);
+  EXPECT_TRUE(s.fc.output().flags & kFcParamRejected);
+  EXPECT_NE(std::string(s.fc.output().param_message).find("hover"), std::string::npos);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().hoverThrust(), 0.5316f);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().thrustMin(), 0.45f);
+  s.run(3.0);
+  EXPECT_LT(s.error(Vec3(0.f, 0.f, -2.5f)).norm(), 0.05);
+  // A consistent set is accepted and clears the flag.
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_MIN, 0.1f).ok);
+  s.run(0.01);
+  EXPECT_FALSE(s.fc.output().flags & kFcParamRejected);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().hoverThrust(), 0.4f);
+}
+
+TEST(FlightController, GainChangeTakesEffectAtNextUpdate) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_TILTMAX_AIR, 25.f).ok);
+  s.run(0.001);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().tiltLimit(), deg2rad(25.f));
+}
+
+// An underactuated airframe (flat hexarotor) reports it and flies full-tilt whatever FA_ATT_MODE.
+TEST(FlightController, UnderactuatedFallsBackToFullTilt) {
+  Sim s("hexa_x.params");
+  ParamId att_mode{};
+  ASSERT_TRUE(findParam("FA_ATT_MODE", &att_mode));
+  ASSERT_TRUE(s.params.setInt(att_mode, 2).ok);
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  const Vec3 target(1.f, -1.f, -2.5f);
+  s.fc.setSetpoint(positionSetpoint(target));
+  s.run(20.0);
+  EXPECT_TRUE(s.fc.output().flags & kFcUnderactuated);
+  EXPECT_EQ(s.fc.output().attitude_sp.strategy, AttitudeStrategy::FullTilt);
+  EXPECT_LT(s.error(target).norm(), 0.05);
+}
+
+// Bad setpoints fall back to a failsafe hold with a flag; a NaN attitude holds the last commands.
+TEST(FlightController, InvalidSetpointAndState) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  ASSERT_TRUE(s.takeoff());
+  s.run(3.0);
+  TrajectorySetpoint bad;
+  bad.position = Vec3(1.f, kNaN, -2.f);  // x without y
+  s.fc.setSetpoint(bad);
+  bool flagged = false;
+  s.run(3.0, [&](const FlightControllerOutput& o) { flagged |= (o.flags & kFcSetpointInvalid) != 0; });
+  EXPECT_TRUE(flagged);
+  EXPECT_LT(s.body.velocity.norm(), 0.05);
+  VehicleState st = s.body.state();
+  const FlightControllerOutput before = s.fc.update(s.t_us, st);
+  st.attitude = Quat(kNaN, 0.f, 0.f, 0.f);
+  const FlightControllerOutput& after = s.fc.update(s.t_us + 1000, st);
+  EXPECT_TRUE(after.flags & kFcStateInvalid);
+  EXPECT_EQ(after.u, before.u);
+}
+
+TEST(FlightController, LateralLimitFromParameter) {
+  Sim s;
+  ASSERT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, 0.1f).ok);
+  ASSERT_TRUE(s.init());
+  EXPECT_FALSE(s.fc.lateralLimit().isTable());
+  EXPECT_FLOAT_EQ(s.fc.lateralLimit().constant(), 0.1f);
+  ASSERT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, -1.f).ok);
+  s.fc.update(1000, s.body.state());
+  EXPECT_TRUE(s.fc.lateralLimit().isTable());
+  // Paper hexarotor: 0.254-0.294 of the weight at hover (DESIGN.md 6) = 0.135-0.156 normalized.
+  const float at_hover = s.fc.lateralLimit().minOverDirections(0.5316f);
+  EXPECT_GT(at_hover, 0.12f);
+  EXPECT_LT(at_hover, 0.17f);
+}
+
+// Simulations that start in the air: straight to Flying, holding the given position.
+TEST(FlightController, StartInAir) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  s.body.position = Eigen::Vector3d(1.0, 2.0, -10.0);
+  VehicleState st = s.body.state();
+  EXPECT_FALSE(s.fc.startInAir(st).ok);  // not armed
+  ASSERT_TRUE(s.fc.arm().ok);
+  st.position.x() = kNaN;
+  EXPECT_FALSE(s.fc.startInAir(st).ok);
+  ASSERT_TRUE(s.fc.startInAir(s.body.state()).ok);
+  EXPECT_EQ(s.fc.state(), FlightState::Flying);
+  s.run(5.0);
+  EXPECT_LT(s.error(Vec3(1.f, 2.f, -10.f)).norm(), 0.05);
+}

@@ -1,0 +1,88 @@
+// Host-side parameter files (boards/common) and the generated parameter reference.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "param_file.hpp"
+
+using namespace fullact;
+using namespace fullact::board;
+
+namespace {
+std::string tempPath(const char* name) {
+  return std::string(::testing::TempDir()) + "/fullact_" + name;
+}
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST(ParamFile, SaveLoadRoundTrip) {
+  ParameterStore a;
+  ASSERT_TRUE(a.setFloat(ParamId::MPC_XY_VEL_P_ACC, 2.25f).ok);
+  ASSERT_TRUE(a.setFloat(ParamId::MC_YAW_WEIGHT, 0.123456789f).ok);
+  const std::string path = tempPath("roundtrip.params");
+  ASSERT_TRUE(saveParamFile(a, path).ok);
+  ParameterStore b;
+  const ParamFileResult r = loadParamFile(b, path);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.applied, kParamCount);
+  for (size_t i = 0; i < kParamCount; ++i) {
+    EXPECT_EQ(a.getFloat(static_cast<ParamId>(i)), b.getFloat(static_cast<ParamId>(i)))
+        << kParamMeta[i].name;
+  }
+  std::remove(path.c_str());
+}
+
+TEST(ParamFile, ErrorNamesFileLineAndParameter) {
+  const std::string path = tempPath("bad.params");
+  {
+    std::ofstream out(path);
+    out << "# x\n1\t1\tMPC_Z_P\t0.5\t9\n1\t1\tMPC_XY_P\t9\t9\n";
+  }
+  ParameterStore p;
+  const ParamFileResult r = loadParamFile(p, path);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find(path + ":3: value above maximum (MPC_XY_P)"), std::string::npos)
+      << r.message;
+  EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_Z_P), 1.f);  // nothing applied
+  std::remove(path.c_str());
+}
+
+TEST(ParamFile, MissingFile) {
+  ParameterStore p;
+  const ParamFileResult r = loadParamFile(p, tempPath("does_not_exist.params"));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("cannot open"), std::string::npos);
+}
+
+TEST(ParameterDocs, ListsEveryParameter) {
+  const std::string md = renderParameterDocs();
+  for (size_t i = 0; i < kParamCount; ++i) {
+    EXPECT_NE(md.find(std::string("`") + kParamMeta[i].name + "`"), std::string::npos)
+        << kParamMeta[i].name;
+  }
+  EXPECT_NE(md.find("`0`: Full-tilt"), std::string::npos);
+}
+
+// docs/parameters.md must match the table. FULLACT_UPDATE_DOCS=1 rewrites it instead of failing.
+TEST(ParameterDocs, CommittedFileIsUpToDate) {
+  const std::string path = std::string(FULLACT_SOURCE_DIR) + "/docs/parameters.md";
+  const std::string expected = renderParameterDocs();
+  const char* update = std::getenv("FULLACT_UPDATE_DOCS");
+  if (update != nullptr && std::string(update) == "1") {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << expected;
+    ASSERT_TRUE(static_cast<bool>(out)) << "cannot write " << path;
+  }
+  EXPECT_TRUE(readAll(path) == expected)
+      << path << " is stale: regenerate with `fullact_param_docs docs/parameters.md` or run this "
+      << "test with FULLACT_UPDATE_DOCS=1";
+}
