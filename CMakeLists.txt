@@ -43,6 +43,8 @@ target_compile_options(fullact PRIVATE ${FULLACT_WARNINGS} -Wdouble-promotion -f
 add_subdirectory(src)
 
 # ---- host boards ----------------------------------------------------------------------------------
+# boards/common (parameter files on a host) needs nothing but the library; the tests use it too.
+add_subdirectory(boards/common)
 if(FULLACT_BUILD_BOARDS)
   add_subdirectory(boards)
 endif()

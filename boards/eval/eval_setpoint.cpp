@@ -7,10 +7,7 @@
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
-#if __has_include("ops_allocation.hpp")
 #include "ops_allocation.hpp"
-#define FULLACT_EVAL_HAS_ALLOCATION 1
-#endif
 
 namespace fullact::eval {
 
@@ -154,11 +151,7 @@ std::string evalLine(const std::string& line) {
   try {
     const json req = json::parse(line);
     if (req.is_object() && req.contains("op")) {
-#ifdef FULLACT_EVAL_HAS_ALLOCATION
       return evalAllocationOp(req).dump();
-#else
-      fail("unknown \"op\"");
-#endif
     }
     return evalSetpoint(req).dump();
   } catch (const json::exception& e) {

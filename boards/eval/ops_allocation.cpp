@@ -7,22 +7,13 @@
 
 #include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
+#include "param_file.hpp"
 
 namespace fullact::eval {
 
 namespace {
 
 [[noreturn]] void fail(const std::string& why) { throw std::invalid_argument(why); }
-
-bool lookup(void* ctx, const char* name, float* out) {
-  const auto& m = *static_cast<const std::map<std::string, double>*>(ctx);
-  const auto it = m.find(name);
-  if (it == m.end()) {
-    return false;
-  }
-  *out = static_cast<float>(it->second);
-  return true;
-}
 
 struct Airframe {
   Effectiveness effectiveness;
@@ -41,18 +32,14 @@ const Airframe& airframe(const nlohmann::json& line) {
   if (it != cache.end()) {
     return it->second;
   }
-  const std::map<std::string, double> params = readParamsFile(path);
+  const ParameterStore params = readAirframeParams(path);
   Airframe a;
   const Result r = a.effectiveness.setGeometry(readAirframeFile(path));
   if (!r) {
     fail(path + ": " + r.message);
   }
-  if (const auto m = params.find("CA_METHOD"); m != params.end()) {
-    a.method = static_cast<int>(m->second);
-  }
-  if (const auto p = params.find("CA_PRIO"); p != params.end()) {
-    a.priority = static_cast<int>(p->second);
-  }
+  a.method = params.getInt(ParamId::CA_METHOD);
+  a.priority = params.getInt(ParamId::CA_PRIO);
   return cache.emplace(path, a).first->second;
 }
 
@@ -115,54 +102,19 @@ nlohmann::json array3(const Vec3& v) {
 
 }  // namespace
 
-std::map<std::string, double> readParamsFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    fail("cannot open airframe file '" + path + "'");
+ParameterStore readAirframeParams(const std::string& path) {
+  ParameterStore store;
+  const board::ParamFileResult r = board::loadParamFile(store, path);
+  if (!r.ok) {
+    fail(r.message);
   }
-  std::map<std::string, double> out;
-  std::string text;
-  int line_no = 0;
-  while (std::getline(in, text)) {
-    ++line_no;
-    const std::string where = path + ":" + std::to_string(line_no) + ": ";
-    if (!text.empty() && text.back() == '\r') {
-      text.pop_back();
-    }
-    if (text.find_first_not_of(" \t") == std::string::npos || text[text.find_first_not_of(" \t")] == '#') {
-      continue;
-    }
-    std::istringstream ss(text);
-    std::string vid;
-    std::string cid;
-    std::string name;
-    std::string value;
-    std::string type;
-    std::string extra;
-    if (!(ss >> vid >> cid >> name >> value >> type) || (ss >> extra)) {
-      fail(where + "expected 'vehicle component NAME value type'");
-    }
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != value.size() || !std::isfinite(v)) {
-      fail(where + "value of " + name + " is not a finite number");
-    }
-    if (!out.emplace(name, v).second) {
-      fail(where + name + " appears twice");
-    }
-  }
-  return out;
+  return store;
 }
 
 AirframeGeometry readAirframeFile(const std::string& path) {
-  std::map<std::string, double> params = readParamsFile(path);
+  ParameterStore store = readAirframeParams(path);
   AirframeGeometry g;
-  const Result r = geometryFromParameters(&lookup, &params, g);
+  const Result r = geometryFromParameters(&ParameterStore::lookup, &store, g);
   if (!r) {
     fail(path + ": " + r.message);
   }

@@ -11,13 +11,13 @@
 #include <string>
 
 #include "fullact/control_allocation/AirframeGeometry.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact::eval {
 
-// Reads a QGroundControl .params file (lines "vehicle<TAB>component<TAB>NAME<TAB>value<TAB>type",
-// '#' comments, blank lines) into name -> value. Throws std::invalid_argument naming the file and
-// line on a malformed line, a non-numeric value or a repeated name.
-std::map<std::string, double> readParamsFile(const std::string& path);
+// The parameters of an airframe file (QGroundControl .params, read by boards/common), all or nothing.
+// Throws std::invalid_argument with the loader's "path:line: problem" message.
+ParameterStore readAirframeParams(const std::string& path);
 
 // The airframe geometry of a .params file (CA_* parameters), validated. Throws std::invalid_argument.
 AirframeGeometry readAirframeFile(const std::string& path);

@@ -2,41 +2,31 @@
 // map and builds the geometry through geometryFromParameters, as the firmware does from its store.
 #pragma once
 
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "fullact/control_allocation/AirframeGeometry.hpp"
 #include "fullact/control_allocation/Effectiveness.hpp"
+#include "fullact/parameters/Parameters.hpp"
+#include "param_file.hpp"
 
 namespace fullact::test {
 
 using ParamMap = std::map<std::string, float>;
 
+// Loaded with the boards' .params reader (the one fullact_sitl uses), then copied into a map so tests
+// can remove or change single entries.
 inline ParamMap readParams(const std::string& file) {
   const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/" + file;
-  std::ifstream in(path);
-  if (!in) {
-    throw std::runtime_error("cannot open " + path);
+  ParameterStore store;
+  const board::ParamFileResult r = board::loadParamFile(store, path);
+  if (!r.ok) {
+    throw std::runtime_error(r.message);
   }
   ParamMap m;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    std::istringstream ss(line);
-    int vid = 0;
-    int cid = 0;
-    std::string name;
-    float value = 0.f;
-    int type = 0;
-    if (!(ss >> vid >> cid >> name >> value >> type)) {
-      throw std::runtime_error("malformed line in " + path + ": " + line);
-    }
-    m[name] = value;
+  for (size_t i = 0; i < kParamCount; ++i) {
+    m[kParamMeta[i].name] = store.getFloat(static_cast<ParamId>(i));
   }
   return m;
 }

@@ -87,25 +87,26 @@ TEST(OpsAllocation, BadLinesNameTheProblem) {
 
 TEST(OpsAllocation, MalformedFilesAreRefusedWithTheLine) {
   using fullact::eval::readAirframeFile;
-  using fullact::eval::readParamsFile;
-  EXPECT_THROW(readParamsFile(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n")), std::invalid_argument);
+  using fullact::eval::readAirframeParams;
+  EXPECT_THROW(readAirframeParams(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n")),
+               std::invalid_argument);
   try {
-    readParamsFile(writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"));
+    readAirframeParams(writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(readParamsFile(writeTemp("c.params", "1\t1\tX\t1\t9\n1\t1\tX\t2\t9\n")),
+  EXPECT_THROW(readAirframeParams(writeTemp("c.params", "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_XY_P\t2\t9\n")),
                std::invalid_argument);
-  EXPECT_THROW(readParamsFile(writeTemp("d.params", "1\t1\tX\tnan\t9\n")), std::invalid_argument);
+  EXPECT_THROW(readAirframeParams(writeTemp("d.params", "1\t1\tMPC_XY_P\tnan\t9\n")),
+               std::invalid_argument);
   // Well-formed but geometrically wrong: the validation message comes through.
   try {
-    readAirframeFile(writeTemp("e.params", "1\t1\tCA_ROTOR_COUNT\t13\t6\n"));
+    readAirframeFile(writeTemp("e.params", "1\t1\tCA_ROTOR_COUNT\t1\t6\n1\t1\tCA_ROTOR0_AZ\t0\t9\n"));
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("e.params"), std::string::npos) << e.what();
   }
-  const auto m = readParamsFile(kHexa);
-  EXPECT_DOUBLE_EQ(m.at("CA_ROTOR_COUNT"), 6.0);
+  EXPECT_EQ(readAirframeParams(kHexa).getInt(fullact::ParamId::CA_ROTOR_COUNT), 6);
   EXPECT_EQ(readAirframeFile(kHexa).count, 6);
 }
