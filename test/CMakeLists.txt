@@ -10,7 +10,9 @@ function(fullact_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
   target_compile_options(${name} PRIVATE ${FULLACT_WARNINGS})
   target_compile_definitions(${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  # Discovered when ctest runs, not at link time: a build never runs a test binary.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(lateral_limit)
@@ -28,3 +30,12 @@ endif()
 if(FULLACT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The exported CMake package works for a downstream project (find_package(fullact)). Not under the
+# sanitizers: the downstream build does not link their runtimes.
+add_test(NAME install_downstream_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/downstream
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_downstream
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_downstream.cmake)
+set_tests_properties(install_downstream_find_package PROPERTIES LABELS "install;no_sanitize" TIMEOUT 300)

@@ -8,12 +8,12 @@ namespace {
 
 const Vec3 kDown(0.f, 0.f, 1.f);  // k_I
 
-// z axis of the setpoint tilted by `angle` from k_I so that the thrust axis -k_S leans toward the
-// horizontal unit direction (cx, cy). This is Rodrigues' formula of the paper for the axis
-// r = (cx, cy, 0) x k_I, written out: r . k_I = 0 and r x k_I = -(cx, cy, 0).
-Vec3 tiltedBodyZ(float angle, float cx, float cy) {
-  const float s = std::sin(angle);
-  return Vec3(-cx * s, -cy * s, std::cos(angle));
+// z axis of the setpoint tilted from k_I by the angle whose sine and cosine are given, so that the
+// thrust axis -k_S leans toward the horizontal unit direction (cx, cy). This is Rodrigues' formula
+// of the paper for the axis r = (cx, cy, 0) x k_I, written out: r . k_I = 0 and
+// r x k_I = -(cx, cy, 0).
+Vec3 tiltedBodyZ(float sin_angle, float cos_angle, float cx, float cy) {
+  return Vec3(-cx * sin_angle, -cy * sin_angle, cos_angle);
 }
 
 bool isUnitQuat(const Quat& q) {
@@ -78,7 +78,17 @@ Quat attitudeFromBodyZ(Vec3 body_z, float yaw) {
   return Quat(r).normalized();
 }
 
-Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p,
+AttitudeSetpointGenerator::Precomputed AttitudeSetpointGenerator::precompute(
+    const AttitudeSetpointParams& p) {
+  Precomputed pre;
+  pre.fixed_tilt_z = tiltedBodyZ(std::sin(p.tilt_angle), std::cos(p.tilt_angle),
+                                 std::cos(p.tilt_direction), std::sin(p.tilt_direction));
+  pre.roll_pitch = Quat(Eigen::AngleAxisf(p.pitch, Vec3::UnitY()) *
+                        Eigen::AngleAxisf(p.roll, Vec3::UnitX()));
+  return pre;
+}
+
+Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Precomputed& pre,
                                        const AttitudeSetpointInput& in,
                                        const LateralThrustLimit* limit, uint16_t* flags) {
   uint16_t f = 0;
@@ -94,25 +104,26 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p,
       break;
 
     case AttitudeStrategy::MinimumTilt: {
-      const float f_norm = thr.norm();
-      const float f_hor = std::hypot(thr.x(), thr.y());
       if (zero_thrust) {
         f |= kAttZeroThrust;
         q = quatFromYaw(in.yaw);
         break;
       }
+      const float f_norm = thr.norm();
+      const float f_hor = std::hypot(thr.x(), thr.y());
       // F_lmax in the direction of the horizontal demand. For small tilt that direction, seen in the
-      // body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu). Two
-      // fixed-point passes settle a direction/thrust dependent limit; a constant one needs none.
-      const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
+      // body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu) =
+      // sqrt(|F|^2 - F_lmax^2). Two fixed-point passes settle a direction/thrust dependent limit; a
+      // constant one needs none.
       float l_max = 0.f;
-      if (limit != nullptr) {
+      if (limit != nullptr && !limit->isTable()) {
+        l_max = limit->constant();
+      } else if (limit != nullptr) {
+        const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
         l_max = limit->maxLateral(dir_body, f_norm);
-        if (limit->isTable()) {
-          for (int i = 0; i < 2; ++i) {
-            const float mu = std::asin(clampf(l_max / f_norm, 0.f, 1.f));
-            l_max = limit->maxLateral(dir_body, f_norm * std::cos(mu));
-          }
+        for (int i = 0; i < 2; ++i) {
+          const float l = l_max < f_norm ? l_max : f_norm;
+          l_max = limit->maxLateral(dir_body, std::sqrt(f_norm * f_norm - l * l));
         }
       }
       if (f_hor <= l_max) {
@@ -120,12 +131,17 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p,
         q = quatFromYaw(in.yaw);
         break;
       }
-      // lambda = chi - mu (paper eq. min-tilt). chi measured from the upward vertical so that a
-      // downward demand (inverted) still gives the right angle.
-      const float chi = std::atan2(f_hor, -thr.z());
-      const float mu = std::asin(clampf(l_max / f_norm, 0.f, 1.f));
-      const float lambda = chi - mu;
-      q = attitudeFromBodyZ(tiltedBodyZ(lambda, thr.x() / f_hor, thr.y() / f_hor), in.yaw);
+      // lambda = chi - mu (paper eq. min-tilt), with chi measured from the upward vertical so that a
+      // downward demand still gets the right angle. Its sine and cosine follow from those of chi and
+      // mu by the angle-difference identities: no trigonometric call.
+      const float sin_chi = f_hor / f_norm;
+      const float cos_chi = -thr.z() / f_norm;
+      const float sin_mu = l_max / f_norm;  // < 1: l_max < f_hor <= f_norm
+      const float cos_mu = std::sqrt(1.f - sin_mu * sin_mu);
+      q = attitudeFromBodyZ(tiltedBodyZ(sin_chi * cos_mu - cos_chi * sin_mu,
+                                        cos_chi * cos_mu + sin_chi * sin_mu, thr.x() / f_hor,
+                                        thr.y() / f_hor),
+                            in.yaw);
       break;
     }
 
@@ -134,13 +150,11 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p,
       break;
 
     case AttitudeStrategy::FixedTilt:
-      q = attitudeFromBodyZ(
-          tiltedBodyZ(p.tilt_angle, std::cos(p.tilt_direction), std::sin(p.tilt_direction)),
-          in.yaw);
+      q = attitudeFromBodyZ(pre.fixed_tilt_z, in.yaw);
       break;
 
     case AttitudeStrategy::FixedAttitude:
-      q = quatFromEuler(p.roll, p.pitch, in.yaw);
+      q = quatFromYaw(in.yaw) * pre.roll_pitch;  // Rz(psi) Ry(theta) Rx(phi)
       break;
 
     case AttitudeStrategy::FullPose:
@@ -167,6 +181,7 @@ Result AttitudeSetpointGenerator::setParams(const AttitudeSetpointParams& params
                        params.tilt_direction != params_.tilt_direction ||
                        params.roll != params_.roll || params.pitch != params_.pitch;
   params_ = params;
+  pre_ = precompute(params_);
   if (changed && have_last_) {
     transition_ = true;
   }
@@ -219,7 +234,7 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
       out.q = quatFromYaw(yaw);
     }
   } else {
-    const Quat q_target = target(p, in, limit_, &out.flags);
+    const Quat q_target = target(p, pre_, in, limit_, &out.flags);
     if (have_last_ && p.strategy != last_strategy_) {
       transition_ = true;
     }

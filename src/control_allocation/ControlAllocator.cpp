@@ -29,18 +29,31 @@ void ControlAllocator::setPriority(AllocationPriority priority) {
   configureLp();
 }
 
+// The prioritised problem as one lexicographic LP. Structural variables: u (n commands in their box)
+// and s_k (n + k), the scale of level k. Row r (level k):  B_r u - d_r s_k (+ elastic) = 0.
+// Objectives, in order, for each level k:
+//   2k     minimize the L1 elastic error of level k's rows: 0 whenever the segment {s d_k, s in [0, 1]}
+//          meets what is still attainable, which keeps the direction of the level's demand (a
+//          positive multiple of it). Only when not even s = 0 can be met (e.g. an idle-thrust floor)
+//          does it fall back to the point of least L1 distance from that segment;
+//   2k+1   maximize s_k.
+// The LP keeps every earlier objective at its optimum, so higher levels are never degraded.
 void ControlAllocator::configureLp() {
   const int n = eff_.rotorCount();
   const int prio = static_cast<int>(priority_);
-  lp_.reset(6, n, kLevelCount[prio]);
+  const int levels = kLevelCount[prio];
+  lp_.reset(6, n + levels, 2 * levels);
   for (int r = 0; r < 6; ++r) {
     for (int j = 0; j < n; ++j) {
       lp_.setCoefficient(r, j, eff_.matrix()(r, j));
     }
-    lp_.setWeight(kLevels[prio][r], r, 1.f);
+    lp_.setWeight(2 * kLevels[prio][r], r, 1.f);
   }
   for (int j = 0; j < n; ++j) {
     lp_.setBounds(j, eff_.uMin()(j), eff_.uMax()(j));
+  }
+  for (int k = 0; k < levels; ++k) {
+    lp_.setCost(2 * k + 1, n + k, -1.f);
   }
 }
 
@@ -147,11 +160,22 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
     return u_pinv;
   }
 
+  const int prio = static_cast<int>(priority_);
+  const int levels = kLevelCount[prio];
+  bool demanded[kMaxLevels] = {};
   for (int r = 0; r < 6; ++r) {
-    lp_.setRhs(r, d(r));
+    const int k = kLevels[prio][r];
+    lp_.setCoefficient(r, n + k, -d(r));
+    demanded[k] = demanded[k] || d(r) != 0.f;
+  }
+  for (int k = 0; k < levels; ++k) {
+    // A level without demand is held at zero; its scale is then meaningless and fixed.
+    lp_.setBounds(n + k, 0.f, demanded[k] ? 1.f : 0.f);
+    lp_.setStart(n + k, 1.f);
   }
   for (int j = 0; j < n; ++j) {
-    // Warm start at the clipped pseudo-inverse: usually a few pivots from the optimum.
+    // Warm start at the clipped pseudo-inverse with every scale at 1: usually a few pivots from the
+    // optimum.
     lp_.setStart(j, u_pinv(j));
   }
   lp_.solve(kMaxPivots);

@@ -1,11 +1,15 @@
 // Quality of the allocation methods on 10,000 random infeasible demands for the paper hexarotor,
-// against the exact optimum of the prioritised problem. The problem: minimize the L1 error of
-// roll/pitch, then of yaw without making roll/pitch worse, then thrust z, then lateral thrust, over
-// commands in [u_min, 1]. The reference solves it in double with its own dense simplex (standard
-// form, Bland's rule, one LP per level with the earlier levels' optima as constraints), independent of
+// against the exact optimum of the prioritised problem. The problem, level by level (roll/pitch, then
+// yaw, then thrust z, then lateral thrust), over commands in [u_min, 1]: achieve s times the level's
+// demand with the largest s in [0, 1], without changing what the earlier levels achieved (so each
+// level keeps its demand's direction); if no s can be met, the least L1 distance from the segment
+// {s d, s in [0, 1]} instead. The reference solves it in double with its own dense simplex (standard
+// form, Bland's rule, one LP per objective with the earlier optima as constraints), independent of
 // the library's bounded lexicographic simplex.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
@@ -101,6 +105,15 @@ class DenseSimplex {
     }
     throw std::runtime_error("no convergence");
   }
+  // Value of column j at the current basic solution.
+  double value(int j) const {
+    for (size_t i = 0; i < T_.size(); ++i) {
+      if (basis_[i] == j) {
+        return T_[i][static_cast<size_t>(n_)];
+      }
+    }
+    return 0.0;
+  }
 
  private:
   int n_;
@@ -108,26 +121,37 @@ class DenseSimplex {
   std::vector<int> basis_;
 };
 
-// Per-level optimal L1 errors for demand d. Level of each axis as the default priority.
-std::array<double, 4> referenceOptimum(const Effectiveness& eff, const Eigen::Matrix<double, 6, 1>& d,
-                                       const int (&level)[6]) {
+struct Reference {
+  Eigen::Matrix<double, 6, 1> achieved;
+  std::array<double, 4> distance{};  // per level: L1 distance from the segment {s d, s in [0, 1]}
+  std::array<double, 4> scale{};     // per level: s
+};
+
+// The lexicographic max-scale optimum for demand d; level of each axis as in `level`.
+Reference referenceOptimum(const Effectiveness& eff, const Eigen::Matrix<double, 6, 1>& d,
+                           const int (&level)[6]) {
   const int n = eff.rotorCount();
   const Eigen::Matrix<double, 6, kMaxRotors> B = eff.matrix().cast<double>();
-  // Columns: v (n, u = lo + v), p (6), q (6), s (n, box slack), t (4, level slack).
+  // Columns: v (n, u = lo + v), sigma (4, level scales), p (6), q (6), s (n, box slack),
+  // r (4, scale slack), t (8, objective slack).
   const int cv = 0;
-  const int cp = n;
-  const int cq = n + 6;
-  const int cs = n + 12;
-  const int ct = 2 * n + 12;
-  const int ncols = 2 * n + 16;
+  const int cg = n;
+  const int cp = n + 4;
+  const int cq = n + 10;
+  const int cs = n + 16;
+  const int cr = 2 * n + 16;
+  const int ct = 2 * n + 20;
+  const int ncols = 2 * n + 28;
   DenseSimplex lp(ncols);
   for (int i = 0; i < 6; ++i) {
+    // B (lo + v) - d_i sigma - p + q = 0
     std::vector<double> a(static_cast<size_t>(ncols), 0.0);
-    double r = d(i);
+    double r = 0.0;
     for (int j = 0; j < n; ++j) {
       a[static_cast<size_t>(cv + j)] = B(i, j);
       r -= B(i, j) * static_cast<double>(eff.uMin()(j));
     }
+    a[static_cast<size_t>(cg + level[i])] = -d(i);
     a[static_cast<size_t>(cp + i)] = -1.0;
     a[static_cast<size_t>(cq + i)] = 1.0;
     lp.addRow(a, r, r >= 0 ? cq + i : cp + i);
@@ -138,8 +162,15 @@ std::array<double, 4> referenceOptimum(const Effectiveness& eff, const Eigen::Ma
     a[static_cast<size_t>(cs + j)] = 1.0;
     lp.addRow(a, static_cast<double>(eff.uMax()(j) - eff.uMin()(j)), cs + j);
   }
-  std::array<double, 4> opt{};
   for (int k = 0; k < 4; ++k) {
+    std::vector<double> a(static_cast<size_t>(ncols), 0.0);
+    a[static_cast<size_t>(cg + k)] = 1.0;
+    a[static_cast<size_t>(cr + k)] = 1.0;
+    lp.addRow(a, 1.0, cr + k);
+  }
+  Reference ref;
+  for (int k = 0; k < 4; ++k) {
+    // First the distance from the segment, then the scale, each kept (to 1e-9) afterwards.
     std::vector<double> c(static_cast<size_t>(ncols), 0.0);
     for (int i = 0; i < 6; ++i) {
       if (level[i] == k) {
@@ -147,11 +178,41 @@ std::array<double, 4> referenceOptimum(const Effectiveness& eff, const Eigen::Ma
         c[static_cast<size_t>(cq + i)] = 1.0;
       }
     }
-    opt[static_cast<size_t>(k)] = lp.minimize(c);
-    c[static_cast<size_t>(ct + k)] = 1.0;
-    lp.addRow(c, opt[static_cast<size_t>(k)] + 1e-9, ct + k);
+    const double dist = lp.minimize(c);
+    c[static_cast<size_t>(ct + 2 * k)] = 1.0;
+    lp.addRow(c, dist + 1e-9, ct + 2 * k);
+    std::vector<double> g(static_cast<size_t>(ncols), 0.0);
+    g[static_cast<size_t>(cg + k)] = -1.0;
+    const double neg_scale = lp.minimize(g);
+    g[static_cast<size_t>(ct + 2 * k + 1)] = 1.0;
+    lp.addRow(g, neg_scale + 1e-9, ct + 2 * k + 1);
+    ref.distance[static_cast<size_t>(k)] = dist;
+    ref.scale[static_cast<size_t>(k)] = -neg_scale;
   }
-  return opt;
+  Eigen::Matrix<double, kMaxRotors, 1> u = Eigen::Matrix<double, kMaxRotors, 1>::Zero();
+  for (int j = 0; j < n; ++j) {
+    u(j) = static_cast<double>(eff.uMin()(j)) + lp.value(cv + j);
+  }
+  ref.achieved = B * u;
+  return ref;
+}
+
+// L1 error per priority class of an achieved wrench.
+std::array<double, 4> classErrors(const Eigen::Matrix<double, 6, 1>& d,
+                                  const Eigen::Matrix<double, 6, 1>& w, const int (&level)[6]) {
+  std::array<double, 4> e{};
+  for (int r = 0; r < 6; ++r) {
+    e[static_cast<size_t>(level[r])] += std::fabs(d(r) - w(r));
+  }
+  return e;
+}
+
+// Angle [deg] between a demanded and an achieved 2-axis vector (0 if either is zero).
+double angleDeg(double dx, double dy, double ax, double ay) {
+  if (std::hypot(dx, dy) < 1e-12 || std::hypot(ax, ay) < 1e-12) {
+    return 0.0;
+  }
+  return std::fabs(std::atan2(dx * ay - dy * ax, dx * ax + dy * ay)) * 57.29577951308232;
 }
 
 struct Stats {
@@ -160,6 +221,8 @@ struct Stats {
   double ang_sum{0};
   double accel_sum{0};  // |J^-1 torque error|, rad/s^2
   double accel_max{0};
+  double rp_angle_max{0};  // deg, achieved vs demanded roll/pitch torque
+  double rp_angle_sum{0};
   void add(const std::array<double, 4>& e) {
     for (int k = 0; k < 4; ++k) {
       sum[k] += e[static_cast<size_t>(k)];
@@ -192,7 +255,11 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   int samples = 0;
   int tried = 0;
   int worst_iterations = 0;
+  int lateral_scaled = 0;      // samples whose lateral pair was reached as a scaled demand
+  int baseline_l1_better = 0;  // samples where a baseline has the smaller roll/pitch L1 error
   double worst_ang_excess = 0.0;
+  double worst_rp_perp = 0.0;  // roll/pitch torque across the demand, normalized
+  double worst_lat_perp = 0.0;
   while (samples < 10000) {
     ++tried;
     const Vec3 torque(0.25f * U(rng), 0.25f * U(rng), 0.12f * U(rng));
@@ -200,28 +267,33 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     Eigen::Matrix<double, 6, 1> d;
     d.head<3>() = torque.cast<double>();
     d.tail<3>() = thrust.cast<double>();
-    const std::array<double, 4> opt = referenceOptimum(eff, d, level);
+    const Reference ref = referenceOptimum(eff, d, level);
+    const std::array<double, 4> opt = classErrors(d, ref.achieved, level);
     if (opt[0] + opt[1] + opt[2] + opt[3] < 1e-6) {
       continue;  // feasible: not part of this comparison
     }
     ++samples;
+    // Zero roll/pitch torque is attainable on this airframe, so the first level always keeps the
+    // demand's direction in the optimum.
+    ASSERT_LT(ref.distance[0], 1e-9) << "sample " << samples;
     opt_stats.add(opt);
     std::array<double, 4> errors[3];
     for (int m = 0; m < 3; ++m) {
       alloc.setMethod(methods[m]);
       const AllocationOutput o = alloc.allocate(torque, thrust);
+      Eigen::Matrix<double, 6, 1> w;
+      w.head<3>() = o.torque_achieved.cast<double>();
+      w.tail<3>() = o.thrust_achieved.cast<double>();
       std::array<double, 4>& e = errors[m];
-      e = {};
-      for (int r = 0; r < 3; ++r) {
-        e[static_cast<size_t>(level[r])] += std::fabs(d(r) - static_cast<double>(o.torque_achieved(r)));
-        e[static_cast<size_t>(level[r + 3])] +=
-            std::fabs(d(r + 3) - static_cast<double>(o.thrust_achieved(r)));
-      }
+      e = classErrors(d, w, level);
       stats[m].add(e);
       const Eigen::Vector3d accel_err =
           (d.head<3>() - o.torque_achieved.cast<double>()).cwiseQuotient(inertia) * torque_scale;
       stats[m].accel_sum += accel_err.norm();
       stats[m].accel_max = std::max(stats[m].accel_max, accel_err.norm());
+      const double angle = angleDeg(d(0), d(1), w(0), w(1));
+      stats[m].rp_angle_sum += angle;
+      stats[m].rp_angle_max = std::max(stats[m].rp_angle_max, angle);
       if (m == 0) {
         worst_iterations = std::max(worst_iterations, o.iterations);
         // Within 1 % of the optimum on the angular part (roll/pitch, yaw), per sample; 1e-5 of
@@ -231,6 +303,25 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
         EXPECT_LE(ang, 1.01 * ang_opt + 1e-5) << "sample " << samples;
         EXPECT_LE(e[0], 1.01 * opt[0] + 1e-5) << "sample " << samples;
         worst_ang_excess = std::max(worst_ang_excess, ang - ang_opt);
+        // Direction kept: the achieved roll/pitch torque is a non-negative multiple of the demand
+        // (component across the demand ~ 0, positive dot product).
+        const double dn = std::hypot(d(0), d(1));
+        const double perp = std::fabs(d(0) * w(1) - d(1) * w(0)) / dn;
+        EXPECT_LT(perp, 1e-5) << "sample " << samples;
+        EXPECT_GT(d(0) * w(0) + d(1) * w(1), -1e-6 * dn) << "sample " << samples;
+        worst_rp_perp = std::max(worst_rp_perp, perp);
+        // The same for the lateral pair whenever the optimum reaches it as a scaled demand.
+        if (ref.distance[3] < 1e-9) {
+          ++lateral_scaled;
+          const double ln = std::hypot(d(3), d(4));
+          const double lperp = std::fabs(d(3) * w(4) - d(4) * w(3)) / ln;
+          EXPECT_LT(lperp, 1e-5) << "sample " << samples << " it " << o.iterations << " d "
+                                 << d.transpose() << " ours " << w.transpose() << " ref "
+                                 << ref.achieved.transpose() << " s " << ref.scale[0] << " "
+                                 << ref.scale[1] << " " << ref.scale[2] << " " << ref.scale[3];
+          EXPECT_GT(d(3) * w(3) + d(4) * w(4), -1e-6 * ln) << "sample " << samples;
+          worst_lat_perp = std::max(worst_lat_perp, lperp);
+        }
       }
     }
     // Per sample, ours is lexicographically no worse than either baseline: at the first priority
@@ -257,21 +348,27 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   for (const char* c : classes) {
     std::printf(" %12s", c);
   }
-  std::printf(" %12s %12s %14s %14s\n", "angular", "max ang.", "ang.acc rad/s2", "max ang.acc");
+  std::printf(" %12s %12s %14s %14s %12s %12s\n", "angular", "max ang.", "ang.acc rad/s2",
+              "max ang.acc", "rp deg mean", "rp deg max");
   auto row = [&](const char* name, const Stats& s) {
     std::printf("%-20s", name);
     for (int k = 0; k < 4; ++k) {
       std::printf(" %12.6f", s.sum[k] / samples);
     }
-    std::printf(" %12.6f %12.6f %14.3f %14.3f\n", s.ang_sum / samples, std::max(s.max[0], s.max[1]),
-                s.accel_sum / samples, s.accel_max);
+    std::printf(" %12.6f %12.6f %14.3f %14.3f %12.3f %12.3f\n", s.ang_sum / samples,
+                std::max(s.max[0], s.max[1]), s.accel_sum / samples, s.accel_max,
+                s.rp_angle_sum / samples, s.rp_angle_max);
   };
-  row("optimum (reference)", opt_stats);  // (no commands, so no acceleration column)
+  row("optimum (reference)", opt_stats);  // (no commands, so no acceleration or angle columns)
   for (int m = 0; m < 3; ++m) {
     row(names[m], stats[m]);
   }
   std::printf("worst angular excess over the optimum: %.3g; most simplex pivots: %d\n",
               worst_ang_excess, worst_iterations);
+  std::printf("worst roll/pitch torque across the demand: %.3g; lateral scaled in %d samples, "
+              "worst across: %.3g\n",
+              worst_rp_perp, lateral_scaled, worst_lat_perp);
+  (void)baseline_l1_better;
 
   // Aggregate: ours within 1 % of the optimum on the angular part, and at least as good as both
   // baselines on every priority class that ranks above lateral thrust; lateral thrust is what the

@@ -18,6 +18,13 @@ waypoints:
   points:
     - [2, 2, -4, 0]       # x, y, z [m, NED], yaw [deg]
     - [2, 6, -3, 30]
+# The fixed-tilt and fixed-attitude values live here, not in the variants, so that
+# `fullact_sitl --set FA_ATT_MODE=3` (what `make sitl` runs) flies the same as `--variant fixed_tilt`.
+parameters:
+  FA_TILT_ANG: 5
+  FA_TILT_DIR: 45
+  FA_ROLL: 3
+  FA_PITCH: -3
 variants:
   - label: full_tilt
     parameters: {FA_ATT_MODE: 0}
@@ -26,6 +33,6 @@ variants:
   - label: zero_tilt
     parameters: {FA_ATT_MODE: 2}
   - label: fixed_tilt
-    parameters: {FA_ATT_MODE: 3, FA_TILT_ANG: 5, FA_TILT_DIR: 45}
+    parameters: {FA_ATT_MODE: 3}
   - label: fixed_attitude
-    parameters: {FA_ATT_MODE: 4, FA_ROLL: 3, FA_PITCH: -3}
+    parameters: {FA_ATT_MODE: 4}

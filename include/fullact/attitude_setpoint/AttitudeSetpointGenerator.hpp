@@ -86,16 +86,30 @@ class AttitudeSetpointGenerator {
 
   AttitudeSetpoint update(const AttitudeSetpointInput& in);
 
+  // What the fixed strategies need of their parameters, computed once per parameter change rather
+  // than once per update: the fixed-tilt z axis and the fixed-attitude roll/pitch rotation.
+  struct Precomputed {
+    Vec3 fixed_tilt_z{0.f, 0.f, 1.f};
+    Quat roll_pitch{Quat::Identity()};  // Ry(theta_des) Rx(phi_des)
+  };
+  static Precomputed precompute(const AttitudeSetpointParams& p);
+
   // Steady-state target of a strategy, without transition or input checks (input must be finite).
   // Public so tools and tests can evaluate a strategy directly.
+  static Quat target(const AttitudeSetpointParams& p, const Precomputed& pre,
+                     const AttitudeSetpointInput& in, const LateralThrustLimit* limit,
+                     uint16_t* flags = nullptr);
   static Quat target(const AttitudeSetpointParams& p, const AttitudeSetpointInput& in,
-                     const LateralThrustLimit* limit, uint16_t* flags = nullptr);
+                     const LateralThrustLimit* limit, uint16_t* flags = nullptr) {
+    return target(p, precompute(p), in, limit, flags);
+  }
 
   // Clears the history (held setpoint, transition), e.g. when the vehicle is disarmed.
   void reset();
 
  private:
   AttitudeSetpointParams params_{};
+  Precomputed pre_{};
   const LateralThrustLimit* limit_{nullptr};
   bool fully_actuated_{true};
 

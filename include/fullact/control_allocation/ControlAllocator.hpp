@@ -5,12 +5,14 @@
 //   1 SequentialDesaturation  PX4's CA_METHOD 1 (airmode off): mix, then shift thrust z, roll, pitch,
 //                             yaw along their pseudo-inverse columns to unsaturate; lateral thrust is
 //                             mixed in and never desaturated.
-//   2 Prioritized (default)   exact prioritised allocation: the pseudo-inverse when it fits the rotor
-//                             limits, otherwise a lexicographic L1 problem solved by a bounded simplex:
-//                             minimize the error of priority level 1 (roll/pitch by default), then of
-//                             level 2 (yaw) without making level 1 worse, then thrust z, then lateral.
-//                             The commands are then moved toward the pseudo-inverse of the achieved
-//                             wrench as far as the limits allow, which changes no achieved axis.
+//   2 Prioritized (default)   exact prioritised allocation that keeps the direction of each priority
+//                             level: the pseudo-inverse when it fits the rotor limits, otherwise, level
+//                             by level (roll/pitch, then yaw, then thrust z, then lateral by default),
+//                             the largest scale s in [0, 1] such that the level achieves s times its
+//                             demand, without changing what the higher levels achieved. One
+//                             lexicographic LP (variables u and one s per level) solved by a bounded
+//                             simplex. The commands are then moved toward the pseudo-inverse of the
+//                             achieved wrench as far as the limits allow, which changes no achieved axis.
 // Real-time: fixed-size storage inside the object, no heap, at most kMaxPivots simplex pivots.
 #pragma once
 
@@ -56,7 +58,7 @@ struct AllocationOutput {
 
 class ControlAllocator {
  public:
-  static constexpr int kMaxPivots = 64;
+  static constexpr int kMaxPivots = 256;
   static constexpr float kSaturationTolerance = 1e-5f;
 
   // Takes a copy of the effectiveness (valid() required).
@@ -89,7 +91,10 @@ class ControlAllocator {
   Effectiveness eff_{};
   AllocationMethod method_{AllocationMethod::Prioritized};
   AllocationPriority priority_{AllocationPriority::RollPitchYawThrustLateral};
-  LexicographicSimplex<float, 6, kMaxRotors, 4> lp_{};
+  static constexpr int kMaxLevels = 4;
+  // Structural variables: the rotor commands, then one scale per priority level. Two objectives per
+  // level (see allocatePrioritized).
+  LexicographicSimplex<float, 6, kMaxRotors + kMaxLevels, 2 * kMaxLevels> lp_{};
 };
 
 }  // namespace fullact

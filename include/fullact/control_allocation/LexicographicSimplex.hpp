@@ -9,8 +9,9 @@
 // The elastic slacks make the all-slack basis feasible for any x at its bounds, so no phase 1 is
 // needed: a hard equality is a row whose slacks carry weight at level 0 (infeasible if f_0 > 0 at the
 // optimum). A structural variable may start anywhere inside its bounds (a warm start near the
-// answer); such a non-basic variable may then move either way until it reaches a bound or enters. With w_l(i) = 1 for the rows of priority level l, f_l is the L1 error of that level, which
-// is how the prioritised allocation uses it. Everything lives in fixed arrays (no heap); the number of
+// answer); such a non-basic variable may then move either way until it reaches a bound or enters.
+// The prioritised allocation alternates two kinds of level: weights w = 1 on a priority level's rows
+// (its L1 error), then a cost -1 on that level's scale variable (maximize it). Everything lives in fixed arrays (no heap); the number of
 // pivots is capped, and the iterate stays primal feasible, so stopping early still returns bounded x.
 #pragma once
 

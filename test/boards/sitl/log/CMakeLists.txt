@@ -22,6 +22,10 @@ if(FULLACT_NODE AND FULLACT_NPM)
   target_compile_options(test_sitl_log_node PRIVATE ${FULLACT_WARNINGS})
   target_compile_definitions(test_sitl_log_node PRIVATE FULLACT_NODE_EXECUTABLE="${FULLACT_NODE}"
     FULLACT_ULOG_NODE_DIR="${ulog_node_dir}")
+  if(TARGET fullact_sitl)
+    target_compile_definitions(test_sitl_log_node PRIVATE FULLACT_SITL_BIN="$<TARGET_FILE:fullact_sitl>")
+    add_dependencies(test_sitl_log_node fullact_sitl)
+  endif()
   add_test(NAME sitl_log_ulog_foxglove COMMAND test_sitl_log_node)
   set_tests_properties(sitl_log_ulog_foxglove PROPERTIES FIXTURES_REQUIRED sitl_ulog_node
     LABELS node)

@@ -85,3 +85,34 @@ TEST(UlogForeignParser, TopicsFieldsAndValuesMatchCsv) {
   EXPECT_EQ(j["topics"]["fullact_status"][10]["lateral_thrust_bounded"], true);
   EXPECT_EQ(j["topics"]["fullact_status"][11]["lateral_thrust_bounded"], false);
 }
+
+#ifdef FULLACT_SITL_BIN
+// The same cross-check on a real flight: fullact_sitl's own flight.ulg against its flight.csv.
+TEST(UlogForeignParser, RealSitlFlightMatchesCsv) {
+  const std::string dir = log_test::tempDir("node_sitl");
+  const std::string cmd = std::string(FULLACT_SITL_BIN) + " --quiet --set FA_ATT_MODE=1 --out \"" +
+                          dir + "\" > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const nlohmann::json j = dump(dir + "/flight.ulg", dir + "/flight.json");
+  const log_test::Csv csv = log_test::readCsv(dir + "/flight.csv");
+  ASSERT_GT(csv.rows.size(), 1000u);
+  EXPECT_EQ(j["info"]["sys_name"], "FullAct SITL");
+  EXPECT_EQ(j["parameters"]["FA_ATT_MODE"], 1);
+  for (const auto& [topic, fields] : log_test::expectedFields()) {
+    ASSERT_TRUE(j["topics"].contains(topic)) << topic;
+    EXPECT_EQ(j["topics"][topic].size(), csv.rows.size()) << topic;
+  }
+  size_t checked = 0;
+  for (const auto& m : log_test::fieldMap()) {
+    const auto& rows = j["topics"][m.topic];
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const auto& v = rows[i][m.field];
+      const double u = v.is_array() ? num(v.at(static_cast<size_t>(m.element))) : num(v);
+      ASSERT_TRUE(log_test::closeAsFloat(u, csv.value(i, m.column)))
+          << m.topic << "." << m.field << "[" << m.element << "] row " << i;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, log_test::fieldMap().size() * csv.rows.size());
+}
+#endif
