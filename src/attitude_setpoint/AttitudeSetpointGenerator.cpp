@@ -113,18 +113,15 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Pr
       const float f_hor = std::hypot(thr.x(), thr.y());
       // F_lmax in the direction of the horizontal demand. For small tilt that direction, seen in the
       // body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu) =
-      // sqrt(|F|^2 - F_lmax^2). Two fixed-point passes settle a direction/thrust dependent limit; a
-      // constant one needs none.
+      // sqrt(|F|^2 - F_lmax^2). One fixed-point pass settles a table limit well enough (it changes
+      // slowly with normal thrust, and the Thrust Setpoint Generator bounds exactly afterwards).
       float l_max = 0.f;
       if (limit != nullptr && !limit->isTable()) {
         l_max = limit->constant();
       } else if (limit != nullptr) {
         const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
-        l_max = limit->maxLateral(dir_body, f_norm);
-        for (int i = 0; i < 2; ++i) {
-          const float l = l_max < f_norm ? l_max : f_norm;
-          l_max = limit->maxLateral(dir_body, std::sqrt(f_norm * f_norm - l * l));
-        }
+        const float l0 = std::fmin(limit->maxLateral(dir_body, f_norm), f_norm);
+        l_max = limit->maxLateral(dir_body, std::sqrt(f_norm * f_norm - l0 * l0));
       }
       if (f_hor <= l_max) {
         f |= kAttMinTiltLateralOnly;

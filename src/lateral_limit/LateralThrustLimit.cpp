@@ -67,14 +67,38 @@ float LateralThrustLimit::maxLateral(float direction, float normal) const {
   return interpolateNormal(i0, nj) * (1.f - fd) + interpolateNormal(i1, nj) * fd;
 }
 
+namespace {
+
+// atan2 to about 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1] plus octant symmetry): plenty for
+// locating a direction on a 5 deg grid, at a fraction of the library call's cost in the thrust
+// generator's inner loop, which looks the table up several times per update.
+float gridAtan2(float y, float x) {
+  const float ax = std::fabs(x);
+  const float ay = std::fabs(y);
+  const float hi = ax > ay ? ax : ay;
+  const float lo = ax > ay ? ay : ax;
+  const float a = lo / hi;
+  const float s = a * a;
+  float r = a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
+  if (ay > ax) {
+    r = 0.5f * kPi - r;
+  }
+  if (x < 0.f) {
+    r = kPi - r;
+  }
+  return y < 0.f ? -r : r;
+}
+
+}  // namespace
+
 float LateralThrustLimit::maxLateral(const Vec2& lateral, float normal) const {
   if (!is_table_) {
     return constant_;
   }
-  if (lateral.squaredNorm() < 1e-12f) {
-    return minOverDirections(normal);
+  if (!(lateral.squaredNorm() >= 1e-12f)) {  // also catches NaN
+    return lateral.allFinite() ? minOverDirections(normal) : 0.f;
   }
-  return maxLateral(std::atan2(lateral.y(), lateral.x()), normal);
+  return maxLateral(gridAtan2(lateral.y(), lateral.x()), normal);
 }
 
 float LateralThrustLimit::minOverDirections(float normal) const {

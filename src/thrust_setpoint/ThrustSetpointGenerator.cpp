@@ -75,7 +75,8 @@ Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* l
       l_max = limitAt(limit, base + s * delta);
       settled = fits(base + s * delta, l_max, kTableRelTol);
       if (!settled) {
-        ok = upperScale(b, d, l_max, s);
+        // Aim a little inside the limit found there, so that the next look-up usually settles.
+        ok = upperScale(b, d, l_max * (1.f - 0.5f * kTableRelTol), s);
       }
     }
     if (settled) {

@@ -1,3 +1,4 @@
 # tests of the flight_controller module
 fullact_add_test(test_flight_controller SOURCES test_flight_controller.cpp LABELS control)
-fullact_add_test(test_flight_controller_heap SOURCES test_heap_free.cpp LABELS control no_sanitize)
+fullact_add_test(test_flight_controller_heap SOURCES test_heap_free.cpp ../support/alloc_counter.cpp
+                 LABELS control)

@@ -1,6 +1,8 @@
 // LateralThrustLimit: constant mode, table interpolation, periodicity, clamping, bad input.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
 
 using namespace fullact;
@@ -65,4 +67,28 @@ TEST(LateralThrustLimit, InterpolatesBilinearlyAndWraps) {
   // Non-finite queries are answered conservatively, never with NaN.
   EXPECT_EQ(l.maxLateral(std::nanf(""), 0.5f), 0.f);
   EXPECT_EQ(l.maxLateral(0.3f, std::nanf("")), 0.f);
+}
+
+TEST(LateralThrustLimit, VectorDirectionMatchesAngleLookup) {
+  // The vector form locates the direction with a fast atan2; over random vectors it must agree with
+  // the angle form (library atan2) to far below the grid resolution.
+  LateralThrustLimit l;
+  ASSERT_TRUE(l.setTable(rampTable()).ok);
+  std::mt19937 g(3u);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  for (int i = 0; i < 100000; ++i) {
+    const Vec2 v(u(g), u(g));
+    if (v.squaredNorm() < 1e-10f) continue;
+    const float n = 0.5f * (u(g) + 1.f);
+    const float a = l.maxLateral(v, n);
+    const float b = l.maxLateral(std::atan2(v.y(), v.x()), n);
+    // The ramp table climbs 0.01 per 5 deg cell (0.115 per rad) except in the last cell, (-5, 0) deg,
+    // where it falls back by 0.71 to the first entry: compare outside that cell, where 2e-5 of value
+    // is about 2e-4 rad of direction.
+    const float angle = std::atan2(v.y(), v.x());
+    if (angle >= 0.f || angle < -deg2rad(5.f)) {
+      ASSERT_NEAR(a, b, 2e-5f) << v.transpose();
+    }
+  }
+  EXPECT_EQ(l.maxLateral(Vec2(std::nanf(""), 0.f), 0.5f), 0.f);
 }
