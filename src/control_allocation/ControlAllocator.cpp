@@ -30,23 +30,26 @@ void ControlAllocator::setPriority(AllocationPriority priority) {
 }
 
 // The prioritised problem as one lexicographic LP. Structural variables: u (n commands in their box)
-// and s_k (n + k), the scale of level k. Row r (level k):  B_r u - d_r s_k (+ elastic) = 0.
+// and sigma_k (n + k) in [0, |d_k|], the achieved length of level k along its demand d_k (scale
+// s_k = sigma_k / |d_k|). Level k's rows are written in an orthonormal frame whose first axis is
+// d_k / |d_k| (a Householder reflection of the level's rows): "along" row  a^T B_k u = sigma_k, and
+// "across" rows  c^T B_k u = 0. The scale variable then has a single unit entry and every row has
+// O(1) coefficients, whatever the ratio of the demand's components (a row such as B_pitch u =
+// s d_pitch with a tiny d_pitch would force tiny pivots, which float cannot afford).
 // Objectives, in order, for each level k:
-//   2k     minimize the L1 elastic error of level k's rows: 0 whenever the segment {s d_k, s in [0, 1]}
-//          meets what is still attainable, which keeps the direction of the level's demand (a
-//          positive multiple of it). Only when not even s = 0 can be met (e.g. an idle-thrust floor)
-//          does it fall back to the point of least L1 distance from that segment;
-//   2k+1   maximize s_k.
+//   2k     minimize the L1 elastic error of level k's (rotated) rows: 0 whenever the segment
+//          {s d_k, s in [0, 1]} meets what is still attainable, which keeps the direction of the
+//          level's demand. Only when not even s = 0 can be met (e.g. an idle-thrust floor) does it
+//          fall back to the nearest point (in that frame's L1 sense);
+//   2k+1   maximize sigma_k.
 // The LP keeps every earlier objective at its optimum, so higher levels are never degraded.
 void ControlAllocator::configureLp() {
   const int n = eff_.rotorCount();
   const int prio = static_cast<int>(priority_);
   const int levels = kLevelCount[prio];
   lp_.reset(6, n + levels, 2 * levels);
+  // The coefficients depend on the demand's direction and are set by allocatePrioritized.
   for (int r = 0; r < 6; ++r) {
-    for (int j = 0; j < n; ++j) {
-      lp_.setCoefficient(r, j, eff_.matrix()(r, j));
-    }
     lp_.setWeight(2 * kLevels[prio][r], r, 1.f);
   }
   for (int j = 0; j < n; ++j) {
@@ -162,16 +165,50 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
 
   const int prio = static_cast<int>(priority_);
   const int levels = kLevelCount[prio];
-  bool demanded[kMaxLevels] = {};
-  for (int r = 0; r < 6; ++r) {
-    const int k = kLevels[prio][r];
-    lp_.setCoefficient(r, n + k, -d(r));
-    demanded[k] = demanded[k] || d(r) != 0.f;
-  }
   for (int k = 0; k < levels; ++k) {
-    // A level without demand is held at zero; its scale is then meaningless and fixed.
-    lp_.setBounds(n + k, 0.f, demanded[k] ? 1.f : 0.f);
-    lp_.setStart(n + k, 1.f);
+    int rows[6];
+    int m = 0;
+    float g = 0.f;
+    for (int r = 0; r < 6; ++r) {
+      if (kLevels[prio][r] == k) {
+        rows[m++] = r;
+        g += d(r) * d(r);
+      }
+    }
+    g = std::sqrt(g);
+    // Householder H = I - 2 v v^T / v^T v with v = dh + sign(dh_0) e_0 maps dh = d_k / |d_k| to
+    // -sign(dh_0) e_0; the rows of H B_k are the along row (first) and the across rows.
+    float v[6] = {};
+    float vv = 1.f;
+    float along_sign = 1.f;
+    if (g > 0.f) {
+      for (int i = 0; i < m; ++i) {
+        v[i] = d(rows[i]) / g;
+      }
+      along_sign = v[0] >= 0.f ? 1.f : -1.f;
+      v[0] += along_sign;
+      vv = 0.f;
+      for (int i = 0; i < m; ++i) {
+        vv += v[i] * v[i];
+      }
+    }
+    const float h = 2.f / vv;
+    for (int j = 0; j < n; ++j) {
+      float vb = 0.f;  // v^T (column j of B_k)
+      for (int i = 0; i < m; ++i) {
+        vb += v[i] * B(rows[i], j);
+      }
+      for (int i = 0; i < m; ++i) {
+        lp_.setCoefficient(rows[i], j, B(rows[i], j) - h * v[i] * vb);
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      // H B_k u = H (s d_k) = -sign(dh_0) sigma e_0.
+      lp_.setCoefficient(rows[i], n + k, (i == 0 && g > 0.f) ? along_sign : 0.f);
+    }
+    // A level without demand is held at zero (sigma fixed at 0, meaningless there).
+    lp_.setBounds(n + k, 0.f, g);
+    lp_.setStart(n + k, g);
   }
   for (int j = 0; j < n; ++j) {
     // Warm start at the clipped pseudo-inverse with every scale at 1: usually a few pivots from the

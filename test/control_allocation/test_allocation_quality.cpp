@@ -256,7 +256,6 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   int tried = 0;
   int worst_iterations = 0;
   int lateral_scaled = 0;      // samples whose lateral pair was reached as a scaled demand
-  int baseline_l1_better = 0;  // samples where a baseline has the smaller roll/pitch L1 error
   double worst_ang_excess = 0.0;
   double worst_rp_perp = 0.0;  // roll/pitch torque across the demand, normalized
   double worst_lat_perp = 0.0;
@@ -276,6 +275,8 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     // Zero roll/pitch torque is attainable on this airframe, so the first level always keeps the
     // demand's direction in the optimum.
     ASSERT_LT(ref.distance[0], 1e-9) << "sample " << samples;
+    ASSERT_NEAR(ref.achieved(0), ref.scale[0] * d(0), 1e-8) << "sample " << samples;
+    ASSERT_NEAR(ref.achieved(1), ref.scale[0] * d(1), 1e-8) << "sample " << samples;
     opt_stats.add(opt);
     std::array<double, 4> errors[3];
     for (int m = 0; m < 3; ++m) {
@@ -315,10 +316,7 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
           ++lateral_scaled;
           const double ln = std::hypot(d(3), d(4));
           const double lperp = std::fabs(d(3) * w(4) - d(4) * w(3)) / ln;
-          EXPECT_LT(lperp, 1e-5) << "sample " << samples << " it " << o.iterations << " d "
-                                 << d.transpose() << " ours " << w.transpose() << " ref "
-                                 << ref.achieved.transpose() << " s " << ref.scale[0] << " "
-                                 << ref.scale[1] << " " << ref.scale[2] << " " << ref.scale[3];
+          EXPECT_LT(lperp, 1e-5) << "sample " << samples;
           EXPECT_GT(d(3) * w(3) + d(4) * w(4), -1e-6 * ln) << "sample " << samples;
           worst_lat_perp = std::max(worst_lat_perp, lperp);
         }
@@ -368,7 +366,6 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   std::printf("worst roll/pitch torque across the demand: %.3g; lateral scaled in %d samples, "
               "worst across: %.3g\n",
               worst_rp_perp, lateral_scaled, worst_lat_perp);
-  (void)baseline_l1_better;
 
   // Aggregate: ours within 1 % of the optimum on the angular part, and at least as good as both
   // baselines on every priority class that ranks above lateral thrust; lateral thrust is what the

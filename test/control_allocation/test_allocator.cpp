@@ -125,6 +125,57 @@ TEST(ControlAllocator, ThrustGivesWayBeforeTorque) {
   EXPECT_GT(r.thrust_achieved.z(), -0.9f + 1e-3f);
 }
 
+// A roll/pitch demand beyond the limits is scaled, not rotated: at hover thrust on the paper hexa,
+// (0.4, 0.1) comes out as s (0.4, 0.1) with 0 < s < 1, i.e. still four times more roll than pitch.
+TEST(ControlAllocator, SaturatedRollPitchKeepsItsDirection) {
+  ControlAllocator a = makeAllocator("paper_hexa.params");
+  const AllocationOutput o = a.allocate(Vec3(0.4f, 0.1f, 0.f), Vec3(0.f, 0.f, -0.53f));
+  EXPECT_TRUE(o.saturation_positive[kRoll]);
+  EXPECT_TRUE(o.saturation_positive[kPitch]);
+  const float s = o.torque_achieved.x() / 0.4f;
+  EXPECT_GT(s, 0.05f);
+  EXPECT_LT(s, 1.f);
+  EXPECT_NEAR(o.torque_achieved.y(), s * 0.1f, 1e-6f);
+  // The mirrored demand gives the mirrored answer (the hexa is symmetric about its x-z plane).
+  const AllocationOutput m = a.allocate(Vec3(0.4f, -0.1f, 0.f), Vec3(0.f, 0.f, -0.53f));
+  EXPECT_NEAR(m.torque_achieved.x(), o.torque_achieved.x(), 1e-5f);
+  EXPECT_NEAR(m.torque_achieved.y(), -o.torque_achieved.y(), 1e-5f);
+}
+
+// On every fully actuated airframe and priority, the first level (roll/pitch, or the whole torque)
+// is achieved as s times its demand, 0 <= s <= 1, however far beyond the limits the demand is.
+TEST(ControlAllocator, FirstLevelIsAScaledDemandOnEveryPriority) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  for (const char* file : {"paper_hexa.params", "hexa_x_tilt.params", "omni_octo.params"}) {
+    for (int prio = 0; prio < 4; ++prio) {
+      ControlAllocator a = makeAllocator(file);
+      ASSERT_TRUE(a.setPriority(prio));
+      const int axes = a.levelOf(kYaw) == 0 ? 3 : 2;
+      int scaled = 0;
+      for (int k = 0; k < 2000; ++k) {
+        const Vec3 t(2.f * U(rng), 2.f * U(rng), U(rng));
+        const Vec3 f(0.5f * U(rng), 0.5f * U(rng), -0.5f + 0.5f * U(rng));
+        const AllocationOutput o = a.allocate(t, f);
+        Eigen::Vector3f dv = t;
+        Eigen::Vector3f av = o.torque_achieved;
+        if (axes == 2) {
+          dv.z() = 0.f;
+          av.z() = 0.f;
+        }
+        const float dn = dv.norm();
+        const float s = av.dot(dv) / (dn * dn);
+        const float across = (av - s * dv).norm();
+        ASSERT_LT(across, 1e-5f) << file << " prio " << prio << " sample " << k;
+        ASSERT_GE(s, -1e-5f) << file << " prio " << prio << " sample " << k;
+        ASSERT_LE(s, 1.f + 1e-5f) << file << " prio " << prio << " sample " << k;
+        scaled += s < 1.f - 1e-3f ? 1 : 0;
+      }
+      EXPECT_GT(scaled, 100) << file << " prio " << prio;  // the case is really exercised
+    }
+  }
+}
+
 TEST(ControlAllocator, EveryMethodRespectsTheLimitsAndReportsTheTruth) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> U(-1.f, 1.f);

@@ -58,7 +58,7 @@ struct AllocationOutput {
 
 class ControlAllocator {
  public:
-  static constexpr int kMaxPivots = 256;
+  static constexpr int kMaxPivots = 64;
   static constexpr float kSaturationTolerance = 1e-5f;
 
   // Takes a copy of the effectiveness (valid() required).

@@ -10,8 +10,11 @@
 // needed: a hard equality is a row whose slacks carry weight at level 0 (infeasible if f_0 > 0 at the
 // optimum). A structural variable may start anywhere inside its bounds (a warm start near the
 // answer); such a non-basic variable may then move either way until it reaches a bound or enters.
-// The prioritised allocation alternates two kinds of level: weights w = 1 on a priority level's rows
-// (its L1 error), then a cost -1 on that level's scale variable (maximize it). Everything lives in fixed arrays (no heap); the number of
+// Levels are optimized one after the other; when one is optimal, the non-basic columns with a
+// significant reduced cost on it are fixed (their movement could only worsen it), so a later level
+// never trades a finished one against float round-off. The prioritised allocation alternates two
+// kinds of level: weights w = 1 on a priority level's rows (its L1 error), then a cost -1 on that
+// level's scale variable (maximize it). Everything lives in fixed arrays (no heap); the number of
 // pivots is capped, and the iterate stays primal feasible, so stopping early still returns bounded x.
 #pragma once
 
@@ -56,6 +59,7 @@ class LexicographicSimplex {
     hi_.setZero();
     start_.setZero();
     has_start_ = false;
+    costs_changed_ = true;
   }
   bool dimensionsValid() const {
     return m_ > 0 && m_ <= kMaxRows && n_ >= 0 && n_ <= kMaxStruct && levels_ > 0 &&
@@ -68,8 +72,14 @@ class LexicographicSimplex {
     lo_(col) = lo;
     hi_(col) = hi;
   }
-  void setCost(int level, int col, S c) { c_(level, col) = c; }
-  void setWeight(int level, int row, S w) { w_(level, row) = w; }
+  void setCost(int level, int col, S c) {
+    c_(level, col) = c;
+    costs_changed_ = true;
+  }
+  void setWeight(int level, int row, S w) {
+    w_(level, row) = w;
+    costs_changed_ = true;
+  }
   // Start x_j at `v` (clamped into its bounds; default: the lower bound). Any start is feasible.
   void setStart(int col, S v) {
     start_(col) = v;
@@ -86,49 +96,82 @@ class LexicographicSimplex {
         return Status::BadInput;
       }
     }
-    initialize();
+    if (costs_changed_) {
+      for (int l = 0; l < levels_; ++l) {
+        ncost_[l] = 0;
+        for (int j = 0; j < n_ + 2 * m_; ++j) {
+          if (costOf(l, j) != 0) {
+            cost_val_[l][ncost_[l]] = costOf(l, j);
+            cost_var_[l][ncost_[l]++] = j;
+          }
+        }
+      }
+      costs_changed_ = false;
+    }
+    initialize();  // (level 0's reduced costs are fresh)
+
     const S inf = std::numeric_limits<S>::infinity();
     const S tol = SimplexTolerances<S>::cost;
     const S ptol = SimplexTolerances<S>::pivot;
     const int nvars = n_ + 2 * m_;
     S col[kMaxRows];
-    while (iterations_ < max_iterations) {
-      // Pricing: an improving column lowers the first level on which its reduced cost is not zero.
-      // Dantzig's rule on the highest level that can improve; Bland's (lowest index) once half the
-      // budget is spent, which rules out cycling on degenerate vertices.
+    // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
+    // every non-basic column whose reduced cost on it is significant is fixed where it is, since
+    // moving it off its value can only make that level worse. The later levels then never weigh a
+    // finished level's round-off against its tolerance, which in float could re-open that level
+    // and cycle.
+    // Candidates for entering: non-basic, not fixed, not fixed by their bounds (a compact list, as
+    // the finished levels fix more and more columns).
+    ncand_ = 0;
+    for (int j = 0; j < nvars; ++j) {
+      if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
+        cand_[ncand_++] = j;
+      }
+    }
+    bool fresh = true;  // the level's reduced costs were just computed, not updated
+    while (true) {
+      if (iterations_ >= max_iterations) {
+        return Status::IterationLimit;
+      }
+      // Dantzig's rule; Bland's (lowest index) once half the budget is spent, which rules out cycling
+      // on degenerate vertices.
       const bool bland = iterations_ * 2 > max_iterations;
+      // Rate of change of the level when candidate j moves the way it can: up from its lower bound
+      // (+dj), down from its upper bound (-dj), or, inside its bounds, against dj (-|dj|).
+      // Branch-free, as this loop is most of the solver's time.
+      static constexpr S kUp[3] = {S(1), S(-1), S(0)};      // by State
+      static constexpr S kInside[3] = {S(0), S(0), S(1)};
       int enter = -1;
-      int enter_level = levels_;
-      S enter_value = 0;
-      S enter_dir = 1;
-      for (int j = 0; j < nvars; ++j) {
-        if (basic_[j] || upperOf(j) - lowerOf(j) <= 0) {
+      S enter_value = -tol;
+      for (int c = 0; c < ncand_; ++c) {
+        const int j = cand_[c];
+        const S dj = reducedCost(j);
+        const S v = kUp[state_[j]] * dj - kInside[state_[j]] * std::fabs(dj);
+        if (bland ? (v < -tol && (enter < 0 || j < enter)) : v < enter_value) {
+          enter = j;
+          enter_value = bland ? -tol : v;
+        }
+      }
+      const S enter_dir = state_[enter < 0 ? 0 : enter] == kAtUpper ? S(-1)
+                          : state_[enter < 0 ? 0 : enter] == kAtLower
+                              ? S(1)
+                              : (reducedCost(enter < 0 ? 0 : enter) > 0 ? S(-1) : S(1));
+      if (enter < 0) {
+        // The updated reduced costs carry the round-off of every pivot since the start; before the
+        // level is declared optimal (and columns are fixed on its account), price it once more with
+        // reduced costs recomputed from the current tableau.
+        if (!fresh) {
+          refreshReducedCosts(level_);
+          fresh = true;
           continue;
         }
-        for (int l = 0; l < levels_ && l <= enter_level; ++l) {
-          const S dj = reducedCost(l, j);
-          // Interior variables move against the first significant reduced cost.
-          const S s = state_[j] == kAtUpper ? S(-1)
-                      : state_[j] == kAtLower ? S(1)
-                                              : (dj > 0 ? S(-1) : S(1));
-          const S v = s * dj;
-          if (v > tol) {
-            break;
-          }
-          if (v < -tol) {
-            if (l < enter_level || (!bland && v < enter_value)) {
-              enter = j;
-              enter_level = l;
-              enter_value = v;
-              enter_dir = s;
-            }
-            break;
-          }
+        fixSignificant();
+        if (!nextLevel()) {
+          return Status::Optimal;
         }
+        continue;
       }
-      if (enter < 0) {
-        return Status::Optimal;
-      }
+      fresh = false;
       ++iterations_;
 
       // Ratio test: x_enter moves by s * delta; basic variable i moves by g_i * delta.
@@ -177,11 +220,14 @@ class LexicographicSimplex {
       state_[leave] = g_leave > 0 ? kAtUpper : kAtLower;
       value_(leave) = g_leave > 0 ? upperOf(leave) : lowerOf(leave);
       pivot(leave_row, enter, col);
+      removeCandidate(enter);
+      if (upperOf(leave) - lowerOf(leave) > 0) {
+        cand_[ncand_++] = leave;
+      }
       basic_[enter] = true;
       basis_[leave_row] = enter;
       beta_(leave_row) = entering_value;
     }
-    return Status::IterationLimit;
   }
 
   // Structural variable j at the current iterate (clamped into its bounds against round-off).
@@ -195,24 +241,19 @@ class LexicographicSimplex {
   // Variables: structural j < n, then p_i (index n + i), then q_i (index n + m + i). The columns of
   // p_i and q_i are -e_i and +e_i, so in every basis their tableau columns are opposite; only q's is
   // stored (storage column n + i), and p's reduced cost is 2 w(i) minus q's.
-  S lowerOf(int j) const { return j < n_ ? lo_(j) : S(0); }
-  S upperOf(int j) const { return j < n_ ? hi_(j) : std::numeric_limits<S>::infinity(); }
-  S costOf(int l, int j) const { return j < n_ ? c_(l, j) : w_(l, (j - n_) % m_); }
+  S lowerOf(int j) const { return lo_v_[j]; }  // (filled by initialize)
+  S upperOf(int j) const { return hi_v_[j]; }
+  S costOf(int l, int j) const {
+    return j < n_ ? c_(l, j) : w_(l, j < n_ + m_ ? j - n_ : j - n_ - m_);
+  }
   S tableau(int i, int j) const {
     if (j < n_) {
       return T_(i, j);
     }
     return j < n_ + m_ ? -T_(i, j) : T_(i, j - m_);
   }
-  S reducedCost(int l, int j) const {
-    if (j < n_) {
-      return D_(l, j);
-    }
-    if (j < n_ + m_) {
-      return S(2) * w_(l, j - n_) - D_(l, j);
-    }
-    return D_(l, j - m_);
-  }
+  // Reduced cost of variable j on the level being optimized.
+  S reducedCost(int j) const { return rc_[j]; }
   int rowOf(int j) const {
     for (int i = 0; i < m_; ++i) {
       if (basis_[i] == j) {
@@ -224,9 +265,11 @@ class LexicographicSimplex {
 
   void initialize() {
     const int nvars = n_ + 2 * m_;
-    const int ncols = n_ + m_;
     for (int j = 0; j < nvars; ++j) {
+      lo_v_[j] = j < n_ ? lo_(j) : S(0);
+      hi_v_[j] = j < n_ ? hi_(j) : std::numeric_limits<S>::infinity();
       basic_[j] = false;
+      fixed_[j] = false;
       S v = lowerOf(j);
       if (j < n_ && has_start_) {
         v = start_(j) < lo_(j) ? lo_(j) : (start_(j) > hi_(j) ? hi_(j) : start_(j));
@@ -252,15 +295,98 @@ class LexicographicSimplex {
       basic_[basis_[i]] = true;
       beta_(i) = sign * r;
     }
-    for (int l = 0; l < levels_; ++l) {
-      for (int j = 0; j < ncols; ++j) {
-        const int var = j < n_ ? j : j + m_;  // storage column -> variable (q for elastic)
-        S d = costOf(l, var);
-        for (int i = 0; i < m_; ++i) {
-          d -= costOf(l, basis_[i]) * T_(i, j);
-        }
-        D_(l, j) = d;
+    level_ = 0;
+    refreshReducedCosts(0);
+  }
+
+  void removeCandidate(int j) {
+    for (int c = 0; c < ncand_; ++c) {
+      if (cand_[c] == j) {
+        cand_[c] = cand_[--ncand_];
+        return;
       }
+    }
+  }
+
+  // Fixes the candidates whose reduced cost on the finished level is significant.
+  void fixSignificant() {
+    const S tol = SimplexTolerances<S>::cost;
+    for (int c = 0; c < ncand_;) {
+      const int j = cand_[c];
+      if (std::fabs(reducedCost(j)) > tol) {
+        fixed_[j] = true;
+        cand_[c] = cand_[--ncand_];
+      } else {
+        ++c;
+      }
+    }
+  }
+
+  // Moves to the next level with fresh reduced costs; false after the last one. A level on which no
+  // basic variable has a cost has its raw costs as reduced costs; if none of those improves, it is
+  // already optimal and is passed without pricing every column (typically a level whose rows are
+  // already met, or whose scale is already at 1).
+  bool nextLevel() {
+    const S tol = SimplexTolerances<S>::cost;
+    while (level_ + 1 < levels_) {
+      ++level_;
+      const int l = level_;
+      bool basic_cost = false;
+      bool improving = false;
+      for (int k = 0; k < ncost_[l]; ++k) {
+        const int j = cost_var_[l][k];
+        if (basic_[j]) {
+          basic_cost = true;
+          break;
+        }
+        if (fixed_[j] || upperOf(j) - lowerOf(j) <= 0) {
+          continue;
+        }
+        const S c = cost_val_[l][k];
+        const S v = state_[j] == kAtUpper ? -c : (state_[j] == kAtLower ? c : -std::fabs(c));
+        improving = improving || v < -tol;
+      }
+      if (basic_cost || improving) {
+        refreshReducedCosts(l);
+        return true;
+      }
+      for (int k = 0; k < ncost_[l]; ++k) {
+        const int j = cost_var_[l][k];
+        if (!fixed_[j] && std::fabs(cost_val_[l][k]) > tol) {
+          fixed_[j] = true;
+          removeCandidate(j);
+        }
+      }
+    }
+    return false;
+  }
+
+  // Reduced costs of level l from its costs and the current tableau.
+  void refreshReducedCosts(int l) {
+    const int nvars = n_ + 2 * m_;
+    for (int j = 0; j < nvars; ++j) {
+      rc_[j] = 0;
+    }
+    for (int k = 0; k < ncost_[l]; ++k) {
+      rc_[cost_var_[l][k]] = cost_val_[l][k];
+    }
+    // Usually few basic variables carry a cost on a given level.
+    for (int i = 0; i < m_; ++i) {
+      const S cb = costOf(l, basis_[i]);
+      if (cb != 0) {
+        subtractRow(cb, i);
+      }
+    }
+  }
+  // rc -= f * (tableau row i), over every variable (p's tableau entries are minus q's).
+  void subtractRow(S f, int i) {
+    for (int j = 0; j < n_; ++j) {
+      rc_[j] -= f * T_(i, j);
+    }
+    for (int k = 0; k < m_; ++k) {
+      const S t = f * T_(i, n_ + k);
+      rc_[n_ + k] += t;
+      rc_[n_ + m_ + k] -= t;
     }
   }
 
@@ -280,27 +406,24 @@ class LexicographicSimplex {
         T_(i, j) -= f * T_(r, j);
       }
     }
-    S dq[kMaxLevels];
-    for (int l = 0; l < levels_; ++l) {
-      dq[l] = reducedCost(l, q);
+    // Only the level being optimized is kept up to date: finished levels are no longer priced, and
+    // a later level's reduced costs are computed afresh when its turn comes.
+    const S f = rc_[q];
+    if (f != 0) {
+      subtractRow(f, r);
     }
-    for (int l = 0; l < levels_; ++l) {
-      const S f = dq[l];
-      if (f == 0) {
-        continue;
-      }
-      for (int j = 0; j < ncols; ++j) {
-        D_(l, j) -= f * T_(r, j);
-      }
-    }
-    // Exact unit column (and zero reduced cost) for the entering variable.
-    const int sc = q < n_ ? q : (q < n_ + m_ ? q : q - m_);
-    const S unit = (q >= n_ && q < n_ + m_) ? S(-1) : S(1);
+    // Exact unit column (and zero reduced cost) for the entering variable; an elastic pair's
+    // reduced costs always add up to twice its weight.
+    const bool is_p = q >= n_ && q < n_ + m_;
+    const int sc = q < n_ ? q : (is_p ? q : q - m_);
+    const S unit = is_p ? S(-1) : S(1);
     for (int i = 0; i < m_; ++i) {
       T_(i, sc) = i == r ? unit : S(0);
     }
-    for (int l = 0; l < levels_; ++l) {
-      D_(l, sc) = (q >= n_ && q < n_ + m_) ? S(2) * w_(l, q - n_) : S(0);
+    rc_[q] = 0;
+    if (q >= n_) {
+      const int k = is_p ? q - n_ : q - n_ - m_;
+      rc_[is_p ? n_ + m_ + k : n_ + k] = S(2) * w_(level_, k);
     }
   }
 
@@ -318,11 +441,21 @@ class LexicographicSimplex {
   bool has_start_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
-  Eigen::Matrix<S, kMaxLevels, kMaxCols, Eigen::RowMajor> D_;
+  S rc_[kMaxVars]{};  // reduced costs on the level being optimized
+  S lo_v_[kMaxVars]{};  // bounds of every variable (elastic slacks: [0, inf))
+  S hi_v_[kMaxVars]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
   Eigen::Matrix<S, kMaxVars, 1> value_;
   int basis_[kMaxRows]{};
   bool basic_[kMaxVars]{};
+  bool fixed_[kMaxVars]{};  // excluded from entering: would worsen a finished level
+  int cand_[kMaxVars]{};    // candidates for entering
+  int ncand_{0};
+  int cost_var_[kMaxLevels][kMaxVars]{};  // per level, the variables with a non-zero cost
+  S cost_val_[kMaxLevels][kMaxVars]{};
+  int ncost_[kMaxLevels]{};
+  bool costs_changed_{true};  // cost_var_ must be rebuilt
+  int level_{0};            // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
   State state_[kMaxVars]{};
 };
