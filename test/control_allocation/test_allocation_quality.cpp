@@ -369,7 +369,7 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
 
   // Aggregate: ours within 1 % of the optimum on the angular part, and at least as good as both
   // baselines on every priority class that ranks above lateral thrust; lateral thrust is what the
-  // priority gives away, so it is only reported (see docs/performance_allocation.md).
+  // priority gives away, so it is only reported (see docs/performance.md).
   EXPECT_LE(stats[0].ang_sum, 1.01 * opt_stats.ang_sum + 1e-6 * samples);
   for (int m = 1; m < 3; ++m) {
     for (int k = 0; k < 3; ++k) {
