@@ -25,6 +25,28 @@ double num(const nlohmann::json& v) {
                      : (v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.get<double>());
 }
 
+
+// Every mapped field of every row of the foreign parser's topics against the CSV column; returns how
+// many values were compared.
+size_t compareWithCsv(const nlohmann::json& j, const log_test::Csv& csv) {
+  size_t checked = 0;
+  for (const auto& m : log_test::fieldMap()) {
+    const auto& rows = j["topics"][m.topic];
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const auto& v = rows[i][m.field];
+      const double u = v.is_array() ? num(v.at(static_cast<size_t>(m.element))) : num(v);
+      const double c = csv.value(i, m.column);
+      EXPECT_TRUE(log_test::closeAsFloat(u, c))
+          << m.topic << "." << m.field << "[" << m.element << "] row " << i << ": " << u << " vs "
+          << m.column << " " << c;
+      if (!log_test::closeAsFloat(u, c)) {
+        return checked;  // one message is enough
+      }
+      ++checked;
+    }
+  }
+  return checked;
+}
 }  // namespace
 
 TEST(UlogForeignParser, TopicsFieldsAndValuesMatchCsv) {
@@ -66,19 +88,7 @@ TEST(UlogForeignParser, TopicsFieldsAndValuesMatchCsv) {
   EXPECT_EQ(j["formats"]["vehicle_attitude"][2]["array"], 4);
 
   // Rows come back in timestamp order; with equal timestamps in file order, so row i is sample i.
-  size_t checked = 0;
-  for (const auto& m : log_test::fieldMap()) {
-    const auto& rows = j["topics"][m.topic];
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const auto& v = rows[i][m.field];
-      const double u = v.is_array() ? num(v.at(static_cast<size_t>(m.element))) : num(v);
-      const double c = csv.value(i, m.column);
-      ASSERT_TRUE(log_test::closeAsFloat(u, c))
-          << m.topic << "." << m.field << "[" << m.element << "] row " << i << ": " << u << " vs "
-          << m.column << " " << c;
-      ++checked;
-    }
-  }
+  const size_t checked = compareWithCsv(j, csv);
   EXPECT_EQ(checked, log_test::fieldMap().size() * static_cast<size_t>(n));
   // Flags and the constant validity bits.
   EXPECT_EQ(j["topics"]["vehicle_local_position"][3]["xy_valid"], true);
@@ -102,17 +112,7 @@ TEST(UlogForeignParser, RealSitlFlightMatchesCsv) {
     ASSERT_TRUE(j["topics"].contains(topic)) << topic;
     EXPECT_EQ(j["topics"][topic].size(), csv.rows.size()) << topic;
   }
-  size_t checked = 0;
-  for (const auto& m : log_test::fieldMap()) {
-    const auto& rows = j["topics"][m.topic];
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const auto& v = rows[i][m.field];
-      const double u = v.is_array() ? num(v.at(static_cast<size_t>(m.element))) : num(v);
-      ASSERT_TRUE(log_test::closeAsFloat(u, csv.value(i, m.column)))
-          << m.topic << "." << m.field << "[" << m.element << "] row " << i;
-      ++checked;
-    }
-  }
+  const size_t checked = compareWithCsv(j, csv);
   EXPECT_EQ(checked, log_test::fieldMap().size() * csv.rows.size());
 }
 #endif
