@@ -2,6 +2,7 @@
 // outcomes the paper reports asserted (section 5), plus determinism and the command line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,8 @@
 #include <map>
 
 #include "SitlRunner.hpp"
+#include "fullact/parameters/Parameters.hpp"
+#include "param_file.hpp"
 
 using namespace fullact::sitl;
 namespace fs = std::filesystem;
@@ -191,7 +194,7 @@ TEST(ZeroTiltGusts, RollAndPitchStayNearZero) {
 }
 
 // Scenario 5: thrust strategies against a demand beyond the lateral limit.
-TEST(ThrustMethods, Method1KeepsAltitudeBetterThanRotateOnly) {
+TEST(ThrustMethods, Method1KeepsAltitudeMethod2KeepsDirection) {
   const Scenario sc = shipped("thrust_methods");
   auto altitude_rms = [](const Flight& f) {
     double sum = 0.0;
@@ -220,6 +223,39 @@ TEST(ThrustMethods, Method1KeepsAltitudeBetterThanRotateOnly) {
   EXPECT_LT(e_m1, e_rot);
   EXPECT_LT(e_m1, 0.9 * e_pinv);
   EXPECT_LT(m1.result.summary.saturationFraction(), 0.5 * rotate.result.summary.saturationFraction());
+
+  // Direction error: angle between the vehicle's acceleration (finite difference of the logged
+  // velocity) and the commanded one, (F_des - F_hov) g / F_hov, where the command is above 1 m/s^2.
+  fullact::ParameterStore airframe;
+  ASSERT_TRUE(fullact::board::loadParamFile(airframe, sc.airframe).ok);
+  const double hover = airframe.getFloat(fullact::ParamId::MPC_THR_HOVER);
+  auto direction_error_deg = [hover](const Flight& f) {
+    double sum = 0.0;
+    size_t n = 0;
+    for (size_t i = 1; i + 1 < f.samples.size(); ++i) {
+      const LogSample& s = f.samples[i];
+      if (s.waypoint_index != 0 || s.time_us < 200'000) continue;
+      const double dt = (f.samples[i + 1].time_us - f.samples[i - 1].time_us) * 1e-6;
+      double a[3], c[3], dot = 0, na = 0, nc = 0;
+      for (int k = 0; k < 3; ++k) {
+        a[k] = (f.samples[i + 1].velocity[k] - f.samples[i - 1].velocity[k]) / dt;
+        c[k] = (s.f_des[k] + (k == 2 ? hover : 0.0)) * 9.80665 / hover;
+        dot += a[k] * c[k];
+        na += a[k] * a[k];
+        nc += c[k] * c[k];
+      }
+      if (nc < 1.0 || na < 1e-12) continue;
+      sum += std::acos(std::clamp(dot / std::sqrt(na * nc), -1.0, 1.0)) * kRadToDeg;
+      ++n;
+    }
+    return n ? sum / n : 180.0;
+  };
+  const double d_rot = direction_error_deg(rotate), d_m1 = direction_error_deg(m1),
+               d_m2 = direction_error_deg(m2);
+  std::printf("mean acceleration direction error: rotate %.1f deg, method1 %.1f deg, method2 %.1f deg\n",
+              d_rot, d_m1, d_m2);
+  EXPECT_LT(d_m2, 0.5 * d_m1);
+  EXPECT_LT(d_m2, 0.5 * d_rot);
   EXPECT_FALSE(rotate_pinv.result.summary.waypointReachedS()[1].has_value());
   expectAllReached(m1.result.summary);
   expectAllReached(m2.result.summary);
