@@ -43,6 +43,7 @@ class LexicographicSimplex {
  public:
   static constexpr int kMaxVars = kMaxStruct + 2 * kMaxRows;
   static constexpr int kMaxCols = kMaxStruct + kMaxRows;  // stored tableau columns
+  static constexpr int kPricedVars = (kMaxVars + 3) / 4 * 4;  // pricing runs in four lanes
   enum class Status { Optimal, IterationLimit, Unbounded, BadInput };
 
   // Starts a new problem of `rows` rows, `structs` structural variables, `levels` objectives. All
@@ -58,6 +59,7 @@ class LexicographicSimplex {
     lo_.setZero();
     hi_.setZero();
     start_.setZero();
+    T_.setZero();  // the pivot works on full fixed-width rows; unused columns stay 0
     has_start_ = false;
     costs_changed_ = true;
   }
@@ -99,6 +101,9 @@ class LexicographicSimplex {
     if (costs_changed_) {
       for (int l = 0; l < levels_; ++l) {
         ncost_[l] = 0;
+        for (int j = 0; j < kMaxVars; ++j) {
+          cost_dense_[l][j] = j < n_ + 2 * m_ ? costOf(l, j) : S(0);
+        }
         for (int j = 0; j < n_ + 2 * m_; ++j) {
           if (costOf(l, j) != 0) {
             cost_val_[l][ncost_[l]] = costOf(l, j);
@@ -123,9 +128,14 @@ class LexicographicSimplex {
     // Candidates for entering: non-basic, not fixed, not fixed by their bounds (a compact list, as
     // the finished levels fix more and more columns).
     ncand_ = 0;
+    for (int j = 0; j < kMaxVars; ++j) {
+      up_[j] = 0;
+      inside_[j] = 0;
+    }
     for (int j = 0; j < nvars; ++j) {
       if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
         cand_[ncand_++] = j;
+        setRate(j);
       }
     }
     bool fresh = true;  // the level's reduced costs were just computed, not updated
@@ -136,26 +146,48 @@ class LexicographicSimplex {
       // Dantzig's rule; Bland's (lowest index) once half the budget is spent, which rules out cycling
       // on degenerate vertices.
       const bool bland = iterations_ * 2 > max_iterations;
-      // Rate of change of the level when candidate j moves the way it can: up from its lower bound
-      // (+dj), down from its upper bound (-dj), or, inside its bounds, against dj (-|dj|).
-      // Branch-free, as this loop is most of the solver's time.
-      static constexpr S kUp[3] = {S(1), S(-1), S(0)};      // by State
-      static constexpr S kInside[3] = {S(0), S(0), S(1)};
+      // Rates of every variable at once (a fixed-width loop the compiler vectorizes; 0 for the
+      // non-candidates), then the choice over the candidates in their list order.
+      S rate[kPricedVars];
+      for (int j = 0; j < kPricedVars; ++j) {
+        rate[j] = up_[j] * rc_[j] - inside_[j] * std::fabs(rc_[j]);
+      }
       int enter = -1;
+      int enter_c = -1;  // its position in cand_
       S enter_value = -tol;
-      for (int c = 0; c < ncand_; ++c) {
-        const int j = cand_[c];
-        const S dj = reducedCost(j);
-        const S v = kUp[state_[j]] * dj - kInside[state_[j]] * std::fabs(dj);
-        if (bland ? (v < -tol && (enter < 0 || j < enter)) : v < enter_value) {
-          enter = j;
-          enter_value = bland ? -tol : v;
+      if (bland) {
+        for (int c = 0; c < ncand_; ++c) {
+          const int j = cand_[c];
+          if (rate[j] < -tol && (enter < 0 || j < enter)) {
+            enter = j;
+            enter_c = c;
+          }
+        }
+      } else {
+        // Dantzig: the first candidate (in list order) with the least rate below -tol. The least
+        // rate over every variable (the non-candidates' are 0) comes from independent running
+        // minima, then the list is scanned for it.
+        S lane[4] = {enter_value, enter_value, enter_value, enter_value};
+        for (int j = 0; j < kPricedVars; j += 4) {
+          for (int q = 0; q < 4; ++q) {
+            const S v = rate[j + q];
+            lane[q] = v < lane[q] ? v : lane[q];
+          }
+        }
+        S least = lane[0];
+        for (int q = 1; q < 4; ++q) {
+          least = lane[q] < least ? lane[q] : least;
+        }
+        if (least < enter_value) {
+          for (int c = 0; c < ncand_; ++c) {
+            if (rate[cand_[c]] == least) {
+              enter = cand_[c];
+              enter_c = c;
+              break;
+            }
+          }
         }
       }
-      const S enter_dir = state_[enter < 0 ? 0 : enter] == kAtUpper ? S(-1)
-                          : state_[enter < 0 ? 0 : enter] == kAtLower
-                              ? S(1)
-                              : (reducedCost(enter < 0 ? 0 : enter) > 0 ? S(-1) : S(1));
       if (enter < 0) {
         // The updated reduced costs carry the round-off of every pivot since the start; before the
         // level is declared optimal (and columns are fixed on its account), price it once more with
@@ -175,7 +207,9 @@ class LexicographicSimplex {
       ++iterations_;
 
       // Ratio test: x_enter moves by s * delta; basic variable i moves by g_i * delta.
-      const S s = enter_dir;
+      const S s = state_[enter] == kAtUpper   ? S(-1)
+                  : state_[enter] == kAtLower ? S(1)
+                                              : (reducedCost(enter) > 0 ? S(-1) : S(1));
       for (int i = 0; i < m_; ++i) {
         col[i] = tableau(i, enter);
       }
@@ -211,6 +245,7 @@ class LexicographicSimplex {
       const S entering_value = value_(enter) + s * best;
       if (leave_row < 0) {  // the entering variable reached its own bound, basis unchanged
         state_[enter] = s > 0 ? kAtUpper : kAtLower;
+        setRate(enter);
         value_(enter) = s > 0 ? upperOf(enter) : lowerOf(enter);
         continue;
       }
@@ -220,9 +255,12 @@ class LexicographicSimplex {
       state_[leave] = g_leave > 0 ? kAtUpper : kAtLower;
       value_(leave) = g_leave > 0 ? upperOf(leave) : lowerOf(leave);
       pivot(leave_row, enter, col);
-      removeCandidate(enter);
+      up_[enter] = 0;  // (no longer a candidate)
+      inside_[enter] = 0;
+      cand_[enter_c] = cand_[--ncand_];
       if (upperOf(leave) - lowerOf(leave) > 0) {
         cand_[ncand_++] = leave;
+        setRate(leave);
       }
       basic_[enter] = true;
       basis_[leave_row] = enter;
@@ -251,6 +289,16 @@ class LexicographicSimplex {
       return T_(i, j);
     }
     return j < n_ + m_ ? -T_(i, j) : T_(i, j - m_);
+  }
+  // Rate of change of the level when candidate j moves the way it can: up from its lower bound
+  // (+dj), down from its upper bound (-dj), or, inside its bounds, against dj (-|dj|), i.e.
+  // up_ dj - inside_ |dj|, with the multipliers kept per variable (0 for a non-candidate) so that
+  // pricing is branch-free and vectorizes, as it is most of the solver's time.
+  void setRate(int j) {
+    static constexpr S kUp[3] = {S(1), S(-1), S(0)};  // by State
+    static constexpr S kInside[3] = {S(0), S(0), S(1)};
+    up_[j] = kUp[state_[j]];
+    inside_[j] = kInside[state_[j]];
   }
   // Reduced cost of variable j on the level being optimized.
   S reducedCost(int j) const { return rc_[j]; }
@@ -300,6 +348,8 @@ class LexicographicSimplex {
   }
 
   void removeCandidate(int j) {
+    up_[j] = 0;
+    inside_[j] = 0;
     for (int c = 0; c < ncand_; ++c) {
       if (cand_[c] == j) {
         cand_[c] = cand_[--ncand_];
@@ -315,6 +365,8 @@ class LexicographicSimplex {
       const int j = cand_[c];
       if (std::fabs(reducedCost(j)) > tol) {
         fixed_[j] = true;
+        up_[j] = 0;
+        inside_[j] = 0;
         cand_[c] = cand_[--ncand_];
       } else {
         ++c;
@@ -363,16 +415,12 @@ class LexicographicSimplex {
 
   // Reduced costs of level l from its costs and the current tableau.
   void refreshReducedCosts(int l) {
-    const int nvars = n_ + 2 * m_;
-    for (int j = 0; j < nvars; ++j) {
-      rc_[j] = 0;
-    }
-    for (int k = 0; k < ncost_[l]; ++k) {
-      rc_[cost_var_[l][k]] = cost_val_[l][k];
+    for (int j = 0; j < kMaxVars; ++j) {
+      rc_[j] = cost_dense_[l][j];
     }
     // Usually few basic variables carry a cost on a given level.
     for (int i = 0; i < m_; ++i) {
-      const S cb = costOf(l, basis_[i]);
+      const S cb = cost_dense_[l][basis_[i]];
       if (cb != 0) {
         subtractRow(cb, i);
       }
@@ -380,30 +428,44 @@ class LexicographicSimplex {
   }
   // rc -= f * (tableau row i), over every variable (p's tableau entries are minus q's).
   void subtractRow(S f, int i) {
-    for (int j = 0; j < n_; ++j) {
-      rc_[j] -= f * T_(i, j);
+    // The products first, over the full fixed-width row into a local array (vectorized, and not
+    // aliasing rc_), then the same sums as element by element.
+    const S* const ti = T_.data() + i * kMaxCols;
+    S t[kMaxCols];
+    for (int j = 0; j < kMaxCols; ++j) {
+      t[j] = f * ti[j];
     }
+    for (int j = 0; j < n_; ++j) {
+      rc_[j] -= t[j];
+    }
+    S* const rp = rc_ + n_;
+    S* const rq = rc_ + n_ + m_;
+    const S* const ts = t + n_;
     for (int k = 0; k < m_; ++k) {
-      const S t = f * T_(i, n_ + k);
-      rc_[n_ + k] += t;
-      rc_[n_ + m_ + k] -= t;
+      rp[k] += ts[k];
+      rq[k] -= ts[k];
     }
   }
 
   // Pivot on row r, entering variable q whose tableau column is col.
   void pivot(int r, int q, const S* col) {
-    const int ncols = n_ + m_;
+    // Full fixed-width rows (the unused columns are 0 and stay 0): a constant trip count the
+    // compiler vectorizes, with the same per-element arithmetic.
     const S inv = S(1) / col[r];
-    for (int j = 0; j < ncols; ++j) {
-      T_(r, j) *= inv;
+    S* const trow = T_.data() + r * kMaxCols;
+    S tr[kMaxCols];  // (a copy: provably not aliasing the rows updated below)
+    for (int j = 0; j < kMaxCols; ++j) {
+      trow[j] *= inv;
+      tr[j] = trow[j];
     }
     for (int i = 0; i < m_; ++i) {
       const S f = col[i];
       if (i == r || f == 0) {
         continue;
       }
-      for (int j = 0; j < ncols; ++j) {
-        T_(i, j) -= f * T_(r, j);
+      S* const ti = T_.data() + i * kMaxCols;
+      for (int j = 0; j < kMaxCols; ++j) {
+        ti[j] -= f * tr[j];
       }
     }
     // Only the level being optimized is kept up to date: finished levels are no longer priced, and
@@ -441,7 +503,7 @@ class LexicographicSimplex {
   bool has_start_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
-  S rc_[kMaxVars]{};  // reduced costs on the level being optimized
+  S rc_[kPricedVars]{};  // reduced costs on the level being optimized (0 past kMaxVars)
   S lo_v_[kMaxVars]{};  // bounds of every variable (elastic slacks: [0, inf))
   S hi_v_[kMaxVars]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
@@ -450,10 +512,13 @@ class LexicographicSimplex {
   bool basic_[kMaxVars]{};
   bool fixed_[kMaxVars]{};  // excluded from entering: would worsen a finished level
   int cand_[kMaxVars]{};    // candidates for entering
+  S up_[kPricedVars]{};  // pricing multipliers by state (setRate), 0 unless a candidate
+  S inside_[kPricedVars]{};
   int ncand_{0};
   int cost_var_[kMaxLevels][kMaxVars]{};  // per level, the variables with a non-zero cost
   S cost_val_[kMaxLevels][kMaxVars]{};
   int ncost_[kMaxLevels]{};
+  S cost_dense_[kMaxLevels][kMaxVars]{};  // costOf(l, j) for every variable (0 past the last)
   bool costs_changed_{true};  // cost_var_ must be rebuilt
   int level_{0};            // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
