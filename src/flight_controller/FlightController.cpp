@@ -341,9 +341,9 @@ void FlightController::idleOutput(bool rotors_off) {
   out_.saturation_negative.fill(false);
 }
 
-TrajectorySetpoint FlightController::activeSetpoint(const VehicleState& state, float dt) {
+TrajectorySetpoint FlightController::activeSetpoint(const VehicleState& state, float yaw_now,
+                                                    float dt) {
   TrajectorySetpoint sp;
-  const float yaw_now = eulerFromQuat(state.attitude).z();
   switch (flight_state_) {
     case FlightState::Takeoff: {
       if (!isFinite(hold_position_)) {
@@ -395,7 +395,7 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   s.acceleration = accel_filtered_;
   s.yaw = eulerFromQuat(state.attitude).z();
   position_control_.setState(s);
-  const TrajectorySetpoint sp = activeSetpoint(state, dt);
+  const TrajectorySetpoint sp = activeSetpoint(state, s.yaw, dt);
   position_control_.setInputSetpoint(sp);
   bool ok = position_control_.update(dt);
   failsafe_active_ = false;

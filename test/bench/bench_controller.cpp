@@ -7,9 +7,7 @@
 //                      (the prioritized LP path): a worst case, not a flight.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,12 +21,27 @@ using namespace fullact;
 
 namespace {
 
-bool loadAirframe(ParameterStore& p, const char* name) {
-  std::ifstream in(std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/" + name, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  return loadParamsText(p, text.data(), text.size(), nullptr).ok;
+// The paper hexarotor with the given loop rates and attitude strategy; skips the benchmark when the
+// airframe does not load.
+bool benchParams(benchmark::State& st, ParameterStore& params, float pos_hz, float att_hz,
+                 float rate_hz, int att_mode) {
+  if (!test::loadAirframe(params, "paper_hexa.params")) {
+    st.SkipWithError("cannot load paper_hexa.params");
+    return false;
+  }
+  params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz);
+  params.setFloat(ParamId::FA_ATT_LOOP_HZ, att_hz);
+  params.setFloat(ParamId::FA_RATE_LOOP_HZ, rate_hz);
+  params.setInt(ParamId::FA_ATT_MODE, att_mode);
+  return true;
+}
+
+bool initAndArm(benchmark::State& st, FlightController& fc) {
+  if (!fc.init().ok || !fc.arm().ok) {
+    st.SkipWithError("init failed");
+    return false;
+  }
+  return true;
 }
 
 // A slowly wobbling hovering state, so no call sees exactly the previous input.
@@ -45,17 +58,11 @@ VehicleState wobble(int k) {
 void flightStep(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uint64_t step_us,
                 int att_mode) {
   ParameterStore params;
-  if (!loadAirframe(params, "paper_hexa.params")) {
-    st.SkipWithError("cannot load paper_hexa.params");
+  if (!benchParams(st, params, pos_hz, att_hz, rate_hz, att_mode)) {
     return;
   }
-  params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz);
-  params.setFloat(ParamId::FA_ATT_LOOP_HZ, att_hz);
-  params.setFloat(ParamId::FA_RATE_LOOP_HZ, rate_hz);
-  params.setByName("FA_ATT_MODE", static_cast<float>(att_mode));
   FlightController fc(params);
-  if (!fc.init().ok || !fc.arm().ok) {
-    st.SkipWithError("init failed");
+  if (!initAndArm(st, fc)) {
     return;
   }
   uint64_t t = 1000;
@@ -96,17 +103,11 @@ struct Recording {
 void replay(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uint64_t step_us,
             int att_mode) {
   ParameterStore params;
-  if (!loadAirframe(params, "paper_hexa.params")) {
-    st.SkipWithError("cannot load paper_hexa.params");
+  if (!benchParams(st, params, pos_hz, att_hz, rate_hz, att_mode)) {
     return;
   }
-  params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz);
-  params.setFloat(ParamId::FA_ATT_LOOP_HZ, att_hz);
-  params.setFloat(ParamId::FA_RATE_LOOP_HZ, rate_hz);
-  params.setByName("FA_ATT_MODE", static_cast<float>(att_mode));
   FlightController fc(params);
-  if (!fc.init().ok || !fc.arm().ok) {
-    st.SkipWithError("init failed");
+  if (!initAndArm(st, fc)) {
     return;
   }
   test::RigidBody body;

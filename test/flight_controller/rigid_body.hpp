@@ -3,24 +3,17 @@
 // and a flat ground at z = 0 holds the vehicle (no bounce, no sliding). Double precision.
 #pragma once
 
-#include <fstream>
-#include <sstream>
+#include <Eigen/Geometry>
 #include <string>
 
-#include <Eigen/Geometry>
-
 #include "fullact/flight_controller/FlightController.hpp"
+#include "param_file.hpp"
 
 namespace fullact::test {
 
+// An airframe file of boards/airframes, read by the boards' .params loader (all or nothing).
 inline bool loadAirframe(ParameterStore& p, const std::string& name) {
-  std::ifstream in(std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/" + name,
-                   std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  ParamLoadError err;
-  return !text.empty() && loadParamsText(p, text.data(), text.size(), &err).ok;
+  return board::loadParamFile(p, std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/" + name).ok;
 }
 
 struct RigidBody {

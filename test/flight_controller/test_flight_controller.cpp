@@ -324,3 +324,21 @@ TEST(FlightController, StartInAir) {
   s.run(5.0);
   EXPECT_LT(s.error(Vec3(1.f, 2.f, -10.f)).norm(), 0.05);
 }
+
+// NaN yaw means "not controlled" (PX4): the heading is left where it is, not turned to North.
+TEST(FlightController, UncontrolledYawKeepsTheHeading) {
+  Sim s;
+  ASSERT_TRUE(s.init());
+  s.body.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()));
+  ASSERT_TRUE(s.takeoff());
+  TrajectorySetpoint sp;
+  sp.position = Vec3(1.f, 0.5f, -3.f);  // yaw stays NaN
+  s.fc.setSetpoint(sp);
+  s.run(8.0);
+  const double yaw = std::atan2(2.0 * (s.body.attitude.w() * s.body.attitude.z() +
+                                       s.body.attitude.x() * s.body.attitude.y()),
+                                1.0 - 2.0 * (s.body.attitude.y() * s.body.attitude.y() +
+                                             s.body.attitude.z() * s.body.attitude.z()));
+  EXPECT_NEAR(yaw, 1.0, 0.05);
+  EXPECT_LT(s.error(sp.position).norm(), 0.1);
+}

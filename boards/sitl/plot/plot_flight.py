@@ -99,28 +99,36 @@ def panels(n):
     return rows, cols
 
 
-def plot_attitude(logs, out_dir):
+def plot_panels(logs, out_dir, file_name, title, ylabel, draw):
+    """One panel per log in a grid (the paper's figure layout); draw(ax, log) fills a panel."""
     rows, cols = panels(len(logs))
     fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 3.2 * rows), squeeze=False,
                              sharex=True)
     for k, (label, log) in enumerate(logs):
         ax = axes[k // cols][k % cols]
-        t = log["t_s"]
-        ax.plot(t, np.degrees(log["roll"]), label="roll")
-        ax.plot(t, np.degrees(log["pitch"]), label="pitch")
-        ax.plot(t, np.degrees(log["yaw"]), label="yaw")
+        draw(ax, log)
         ax.set_title(label)
-        ax.set_ylabel("angle [deg]")
+        ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="best")
     for k in range(len(logs), rows * cols):
         axes[k // cols][k % cols].axis("off")
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
-    fig.suptitle("Vehicle attitude")
+    fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "attitude.png"), dpi=110)
+    fig.savefig(os.path.join(out_dir, file_name), dpi=110)
     plt.close(fig)
+
+
+def plot_attitude(logs, out_dir):
+    def draw(ax, log):
+        t = log["t_s"]
+        ax.plot(t, np.degrees(log["roll"]), label="roll")
+        ax.plot(t, np.degrees(log["pitch"]), label="pitch")
+        ax.plot(t, np.degrees(log["yaw"]), label="yaw")
+
+    plot_panels(logs, out_dir, "attitude.png", "Vehicle attitude", "angle [deg]", draw)
 
 
 def plot_tilt(logs, out_dir):
@@ -140,28 +148,14 @@ def plot_tilt(logs, out_dir):
 
 
 def plot_thrust(logs, out_dir):
-    rows, cols = panels(len(logs))
-    fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 3.2 * rows), squeeze=False,
-                             sharex=True)
-    for k, (label, log) in enumerate(logs):
-        ax = axes[k // cols][k % cols]
+    def draw(ax, log):
         t = log["t_s"]
         ax.plot(t, log["thrust_sp_x"], label="x")
         ax.plot(t, log["thrust_sp_y"], label="y")
         ax.plot(t, log["thrust_sp_z"], label="z")
         ax.plot(t, log["lat_thrust"], "k--", linewidth=0.9, label="|lateral|")
-        ax.set_title(label)
-        ax.set_ylabel("normalized thrust")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="best")
-    for k in range(len(logs), rows * cols):
-        axes[k // cols][k % cols].axis("off")
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    fig.suptitle("Body thrust setpoint (FRD)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "thrust.png"), dpi=110)
-    plt.close(fig)
+
+    plot_panels(logs, out_dir, "thrust.png", "Body thrust setpoint (FRD)", "normalized thrust", draw)
 
 
 def main(argv):

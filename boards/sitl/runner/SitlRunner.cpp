@@ -1,5 +1,6 @@
 #include "SitlRunner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using Vec3d = sim::Vec3;
+
+double degToRad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
 Vec3d toVec(const std::array<double, 3>& a) { return Vec3d(a[0], a[1], a[2]); }
 std::array<double, 3> toArr(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -62,15 +65,16 @@ sim::EnvironmentDesc environmentOf(const Scenario& sc, uint64_t seed, std::strin
     if (f.body_frame && toVec(f.force_n).norm() > 0.0) {
       why = "external_forces: a body-frame force is not supported by the model (give it in NED)";
     }
-    env.wrenches.push_back({f.start_s, f.start_s + f.duration_s, toVec(f.force_n), toVec(f.torque_nm)});
+    env.wrenches.push_back(
+        {f.start_s, f.start_s + f.duration_s, toVec(f.force_n), toVec(f.torque_nm)});
   }
   for (const auto& f : sc.failures) {
     env.failures.push_back({f.rotor, f.time_s, f.efficiency});
   }
   env.noise.position = sc.sensor_noise.position_m;
   env.noise.velocity = sc.sensor_noise.velocity_mps;
-  env.noise.attitude = deg2rad(static_cast<float>(sc.sensor_noise.attitude_deg));
-  env.noise.rate = deg2rad(static_cast<float>(sc.sensor_noise.gyro_dps));
+  env.noise.attitude = degToRad(sc.sensor_noise.attitude_deg);
+  env.noise.rate = degToRad(sc.sensor_noise.gyro_dps);
   return env;
 }
 
@@ -182,7 +186,8 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   if (variant != nullptr) {
     for (const auto& p : variant->parameters) {
       if (!setParam(store, p.name, p.value, why)) {
-        res.error = sc.path + ":" + std::to_string(p.line) + ": variant " + variant->label + ": " + why;
+        res.error =
+            sc.path + ":" + std::to_string(p.line) + ": variant " + variant->label + ": " + why;
         return res;
       }
     }
@@ -223,8 +228,7 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   sim::State start;
   start.position = toVec(sc.initial_position);
   start.velocity = toVec(sc.initial_velocity);
-  start.attitude = sim::Quat(Eigen::AngleAxisd(deg2rad(static_cast<float>(sc.initial_yaw_deg)),
-                                               Vec3d::UnitZ()));
+  start.attitude = sim::Quat(Eigen::AngleAxisd(degToRad(sc.initial_yaw_deg), Vec3d::UnitZ()));
   sim.setState(start);
   if (const Result r = fc.arm(); !r) {
     res.error = std::string("arm: ") + r.message;
@@ -261,8 +265,10 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
     FlightLogOptions lo;
     lo.csv_path = (fs::path(opt.out_dir) / "flight.csv").string();
     lo.ulog_path = (fs::path(opt.out_dir) / "flight.ulg").string();
-    lo.info = {{"sys_name", "FullAct SITL"}, {"ver_hw", "SITL"},
-               {"fullact_scenario", sc.name}, {"fullact_variant", res.label},
+    lo.info = {{"sys_name", "FullAct SITL"},
+               {"ver_hw", "SITL"},
+               {"fullact_scenario", sc.name},
+               {"fullact_variant", res.label},
                {"fullact_airframe", fs::path(airframe).filename().string()}};
     lo.parameters = logParams(store);
     if (!log.open(lo, why)) {
@@ -300,7 +306,8 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
         ParamId id;
         findParam(c.name.c_str(), &id);
         log.parameterChanged({c.name, paramMeta(id).type == ParamType::Int32,
-                              static_cast<double>(store.getFloat(id))}, why);
+                              static_cast<double>(store.getFloat(id))},
+                             why);
         log.message(UlogLevel::Info, t_us, c.name + " -> " + std::to_string(c.value), why);
       }
     }
@@ -375,14 +382,11 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
       s.saturated = sat;
       s.lat_thrust = out.thrust_sp.lateral;
       s.f_des = toArr(out.thrust_ned);
-      if (wp < sc.waypoints.size()) {
-        s.pos_sp = sc.waypoints[wp].position;
-        s.pos_sp_yaw = deg2rad(static_cast<float>(sc.waypoints[wp].yaw_deg));
-        s.waypoint_index = static_cast<int>(wp);
-      } else if (!sc.waypoints.empty()) {
-        s.pos_sp = sc.waypoints.back().position;
-        s.pos_sp_yaw = deg2rad(static_cast<float>(sc.waypoints.back().yaw_deg));
-        s.waypoint_index = static_cast<int>(sc.waypoints.size()) - 1;
+      if (!sc.waypoints.empty()) {  // after the last waypoint its setpoint stays in force
+        const size_t i = std::min(wp, sc.waypoints.size() - 1);
+        s.pos_sp = sc.waypoints[i].position;
+        s.pos_sp_yaw = degToRad(sc.waypoints[i].yaw_deg);
+        s.waypoint_index = static_cast<int>(i);
       }
       s.wind = toArr(sim.windVelocity());
       s.contact_force = toArr(sim.forces().contact_force);

@@ -129,7 +129,7 @@ class FlightController {
   void runRate(float dt, const VehicleState& state);
   void idleOutput(bool rotors_off);
   void resetControllers();
-  TrajectorySetpoint activeSetpoint(const VehicleState& state, float dt);
+  TrajectorySetpoint activeSetpoint(const VehicleState& state, float yaw_now, float dt);
   void noteRefusal(const Result& r);
   void detectLanding(float dt, const VehicleState& state);
 

@@ -1,13 +1,12 @@
 // Building the simulated vehicle from the controller's parameters.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact_sim/FromParameters.hpp"
+#include "param_file.hpp"
 #include "sim_test_util.hpp"
 
 using namespace simtest;
@@ -99,32 +98,14 @@ TEST(SimParameters, ParametersReproduceThePaperHexarotor) {
 // The controller's airframe file for the paper hexarotor and the model's built-in description agree:
 // the plant flies exactly the geometry the allocation is given.
 TEST(SimParameters, PaperAirframeFileMatchesBuiltInHexarotor) {
-  std::ifstream in(std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params");
-  if (!in) {
-    GTEST_SKIP() << "boards/airframes/paper_hexa.params not present";
-  }
-  ParamMap p = paperParams();
-  for (auto& [name, value] : p.values) {
-    if (name.rfind("CA_", 0) == 0) {
-      value = std::numeric_limits<float>::quiet_NaN();  // must come from the file
-    }
-  }
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    std::istringstream fields(line);
-    int vehicle = 0;
-    int component = 0;
-    std::string name;
-    float value = 0.f;
-    if (fields >> vehicle >> component >> name >> value) {
-      p.values[name] = value;
-    }
-  }
+  // Read with the boards' loader, as fullact_sitl does; the SIH_* values not in the file keep the
+  // table defaults.
+  fullact::ParameterStore store;
+  const fullact::board::ParamFileResult r = fullact::board::loadParamFile(
+      store, std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params");
+  ASSERT_TRUE(r.ok) << r.message;
   VehicleDesc v;
-  ASSERT_EQ(vehicleFromParameters(&ParamMap::get, &p, &v), "");
+  ASSERT_EQ(vehicleFromParameters(&fullact::ParameterStore::lookup, &store, &v), "");
   const VehicleDesc ref = paperHexarotor();
   ASSERT_EQ(v.rotors.size(), ref.rotors.size());
   EXPECT_NEAR(v.mass, ref.mass, 1e-5);
