@@ -45,10 +45,14 @@ void runAllocation(benchmark::State& state, const char* file, AllocationMethod m
   const std::vector<Demand> set = demands(a, feasible);
   a.setMethod(m);
   size_t k = 0;
+  double pivots = 0.;
   for (auto _ : state) {
     const Demand& d = set[k++ & 1023];
-    benchmark::DoNotOptimize(a.allocate(d.torque, d.thrust));
+    const AllocationOutput out = a.allocate(d.torque, d.thrust);
+    pivots += out.iterations;
+    benchmark::DoNotOptimize(out);
   }
+  state.counters["pivots"] = benchmark::Counter(pivots, benchmark::Counter::kAvgIterations);
 }
 
 void lateralTable(benchmark::State& state, const char* file) {

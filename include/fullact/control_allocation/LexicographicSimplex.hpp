@@ -10,9 +10,12 @@
 // needed: a hard equality is a row whose slacks carry weight at level 0 (infeasible if f_0 > 0 at the
 // optimum). A structural variable may start anywhere inside its bounds (a warm start near the
 // answer); such a non-basic variable may then move either way until it reaches a bound or enters.
-// Levels are optimized one after the other; when one is optimal, the non-basic columns with a
-// significant reduced cost on it are fixed (their movement could only worsen it), so a later level
-// never trades a finished one against float round-off. The prioritised allocation alternates two
+// Levels are optimized one after the other. A level usually ends with each of its cost variables
+// non-basic at its best bound (an elastic slack at 0, a scale at its maximum): it then cannot do
+// better, needs no pricing to prove it, and keeps its optimum exactly by fixing those variables.
+// Otherwise, when pricing finds nothing that improves it, the non-basic columns with a significant
+// reduced cost on it are fixed (their movement could only worsen it), so a later level never trades
+// a finished one against float round-off. The prioritised allocation alternates two
 // kinds of level: weights w = 1 on a priority level's rows (its L1 error), then a cost -1 on that
 // level's scale variable (maximize it). Everything lives in fixed arrays (no heap); the number of
 // pivots is capped, and the iterate stays primal feasible, so stopping early still returns bounded x.
@@ -59,6 +62,7 @@ class LexicographicSimplex {
     lo_.setZero();
     hi_.setZero();
     start_.setZero();
+    beta_.setZero();
     T_.setZero();  // the pivot works on full fixed-width rows; unused columns stay 0
     has_start_ = false;
     costs_changed_ = true;
@@ -115,79 +119,43 @@ class LexicographicSimplex {
     }
     initialize();  // (level 0's reduced costs are fresh)
 
-    const S inf = std::numeric_limits<S>::infinity();
-    const S tol = SimplexTolerances<S>::cost;
-    const S ptol = SimplexTolerances<S>::pivot;
     const int nvars = n_ + 2 * m_;
     S col[kMaxRows];
     // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
     // every non-basic column whose reduced cost on it is significant is fixed where it is, since
     // moving it off its value can only make that level worse. The later levels then never weigh a
     // finished level's round-off against its tolerance, which in float could re-open that level
-    // and cycle.
-    // Candidates for entering: non-basic, not fixed, not fixed by their bounds (a compact list, as
-    // the finished levels fix more and more columns).
-    ncand_ = 0;
-    for (int j = 0; j < kMaxVars; ++j) {
-      up_[j] = 0;
-      inside_[j] = 0;
+    // and cycle. Candidates for entering (non-basic, not fixed, not fixed by their bounds) are the
+    // variables with non-zero pricing multipliers (setRate).
+    for (int j = 0; j < kPricedVars; ++j) {
+      clearRate(j);
     }
     for (int j = 0; j < nvars; ++j) {
       if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
-        cand_[ncand_++] = j;
         setRate(j);
       }
     }
     bool fresh = true;  // the level's reduced costs were just computed, not updated
+    bool moved = true;  // the iterate changed since the level was last checked for its best bounds
     while (true) {
+      if (moved) {
+        moved = false;
+        if (atBestBounds(level_)) {
+          holdAtBestBounds(level_);
+          if (!nextLevel()) {
+            return Status::Optimal;
+          }
+          fresh = true;
+          continue;
+        }
+      }
       if (iterations_ >= max_iterations) {
         return Status::IterationLimit;
       }
       // Dantzig's rule; Bland's (lowest index) once half the budget is spent, which rules out cycling
       // on degenerate vertices.
       const bool bland = iterations_ * 2 > max_iterations;
-      // Rates of every variable at once (a fixed-width loop the compiler vectorizes; 0 for the
-      // non-candidates), then the choice over the candidates in their list order.
-      S rate[kPricedVars];
-      for (int j = 0; j < kPricedVars; ++j) {
-        rate[j] = up_[j] * rc_[j] - inside_[j] * std::fabs(rc_[j]);
-      }
-      int enter = -1;
-      int enter_c = -1;  // its position in cand_
-      S enter_value = -tol;
-      if (bland) {
-        for (int c = 0; c < ncand_; ++c) {
-          const int j = cand_[c];
-          if (rate[j] < -tol && (enter < 0 || j < enter)) {
-            enter = j;
-            enter_c = c;
-          }
-        }
-      } else {
-        // Dantzig: the first candidate (in list order) with the least rate below -tol. The least
-        // rate over every variable (the non-candidates' are 0) comes from independent running
-        // minima, then the list is scanned for it.
-        S lane[4] = {enter_value, enter_value, enter_value, enter_value};
-        for (int j = 0; j < kPricedVars; j += 4) {
-          for (int q = 0; q < 4; ++q) {
-            const S v = rate[j + q];
-            lane[q] = v < lane[q] ? v : lane[q];
-          }
-        }
-        S least = lane[0];
-        for (int q = 1; q < 4; ++q) {
-          least = lane[q] < least ? lane[q] : least;
-        }
-        if (least < enter_value) {
-          for (int c = 0; c < ncand_; ++c) {
-            if (rate[cand_[c]] == least) {
-              enter = cand_[c];
-              enter_c = c;
-              break;
-            }
-          }
-        }
-      }
+      const int enter = price(bland);
       if (enter < 0) {
         // The updated reduced costs carry the round-off of every pivot since the start; before the
         // level is declared optimal (and columns are fixed on its account), price it once more with
@@ -197,45 +165,29 @@ class LexicographicSimplex {
           fresh = true;
           continue;
         }
-        fixSignificant();
+        if (level_ + 1 < levels_) {  // (nothing after the last level to protect it from)
+          fixSignificant();
+        }
         if (!nextLevel()) {
           return Status::Optimal;
         }
         continue;
       }
       fresh = false;
+      moved = true;
       ++iterations_;
 
       // Ratio test: x_enter moves by s * delta; basic variable i moves by g_i * delta.
       const S s = state_[enter] == kAtUpper   ? S(-1)
                   : state_[enter] == kAtLower ? S(1)
                                               : (reducedCost(enter) > 0 ? S(-1) : S(1));
-      for (int i = 0; i < m_; ++i) {
-        col[i] = tableau(i, enter);
+      for (int i = 0; i < kMaxRows; ++i) {
+        col[i] = i < m_ ? tableau(i, enter) : S(0);
       }
       // Distance to the entering variable's own bound (inf for slacks).
-      S best = s > 0 ? upperOf(enter) - value_(enter) : value_(enter) - lowerOf(enter);
-      int leave_row = -1;
-      S best_pivot = 0;
-      for (int i = 0; i < m_; ++i) {
-        const S g = -s * col[i];
-        const int bv = basis_[i];
-        S lim = inf;
-        if (g < -ptol) {
-          lim = (beta_(i) - lowerOf(bv)) / (-g);
-        } else if (g > ptol && std::isfinite(upperOf(bv))) {
-          lim = (upperOf(bv) - beta_(i)) / g;
-        } else {
-          continue;
-        }
-        lim = lim < 0 ? S(0) : lim;
-        const S ag = std::fabs(g);
-        if (lim < best || (lim == best && leave_row >= 0 && ag > best_pivot)) {
-          best = lim;
-          leave_row = i;
-          best_pivot = ag;
-        }
-      }
+      const S own = s > 0 ? upperOf(enter) - value_(enter) : value_(enter) - lowerOf(enter);
+      const int leave_row = ratioTest(s, col, own);
+      const S best = leave_row < 0 ? own : limit_[leave_row];
       if (!std::isfinite(best)) {
         return Status::Unbounded;
       }
@@ -255,22 +207,18 @@ class LexicographicSimplex {
       state_[leave] = g_leave > 0 ? kAtUpper : kAtLower;
       value_(leave) = g_leave > 0 ? upperOf(leave) : lowerOf(leave);
       pivot(leave_row, enter, col);
-      up_[enter] = 0;  // (no longer a candidate)
-      inside_[enter] = 0;
-      cand_[enter_c] = cand_[--ncand_];
+      clearRate(enter);  // (no longer a candidate)
       if (upperOf(leave) - lowerOf(leave) > 0) {
-        cand_[ncand_++] = leave;
         setRate(leave);
       }
-      basic_[enter] = true;
-      basis_[leave_row] = enter;
+      setBasic(leave_row, enter);
       beta_(leave_row) = entering_value;
     }
   }
 
   // Structural variable j at the current iterate (clamped into its bounds against round-off).
   S x(int j) const {
-    S v = basic_[j] ? beta_(rowOf(j)) : value_(j);
+    S v = basic_[j] ? beta_(row_[j]) : value_(j);
     return v < lo_(j) ? lo_(j) : (v > hi_(j) ? hi_(j) : v);
   }
   int iterations() const { return iterations_; }
@@ -294,6 +242,38 @@ class LexicographicSimplex {
   // (+dj), down from its upper bound (-dj), or, inside its bounds, against dj (-|dj|), i.e.
   // up_ dj - inside_ |dj|, with the multipliers kept per variable (0 for a non-candidate) so that
   // pricing is branch-free and vectorizes, as it is most of the solver's time.
+  bool isCandidate(int j) const { return up_[j] != 0 || inside_[j] != 0; }
+  void clearRate(int j) {
+    up_[j] = 0;
+    inside_[j] = 0;
+  }
+  // The entering variable: Dantzig's rule (the least rate below -tol, the lowest index among equal
+  // ones) or Bland's (the lowest index with a rate below -tol); -1 when none improves the level.
+  // Fixed-width array expressions, which Eigen vectorizes where the target has SIMD.
+  int price(bool bland) const {
+    using Row = Eigen::Array<S, kPricedVars, 1>;
+    const S tol = SimplexTolerances<S>::cost;
+    const Eigen::Map<const Row> rc(rc_);
+    Row rate = Eigen::Map<const Row>(up_) * rc - Eigen::Map<const Row>(inside_) * rc.abs();
+    if (bland) {
+      for (int j = 0; j < kPricedVars; ++j) {
+        if (rate[j] < -tol) {
+          return j;
+        }
+      }
+      return -1;
+    }
+    const S least = rate.minCoeff();
+    if (!(least < -tol)) {
+      return -1;
+    }
+    for (int j = 0; j < kPricedVars; ++j) {
+      if (rate[j] == least) {
+        return j;
+      }
+    }
+    return -1;
+  }
   void setRate(int j) {
     static constexpr S kUp[3] = {S(1), S(-1), S(0)};  // by State
     static constexpr S kInside[3] = {S(0), S(0), S(1)};
@@ -302,13 +282,53 @@ class LexicographicSimplex {
   }
   // Reduced cost of variable j on the level being optimized.
   S reducedCost(int j) const { return rc_[j]; }
-  int rowOf(int j) const {
-    for (int i = 0; i < m_; ++i) {
-      if (basis_[i] == j) {
-        return i;
-      }
+
+  // Row leaving the basis when the entering variable moves by s (its tableau column `col`, 0 past
+  // the last row), or -1 when its own bound, `own` away, comes first (ties go to the bound). Among
+  // rows that block at the same step the largest pivot wins, then the lowest row. Every row's limit
+  // is computed without branches (vectorized), then they are compared.
+  int ratioTest(S s, const S* col, S own) {
+    const S inf = std::numeric_limits<S>::infinity();
+    const S ptol = SimplexTolerances<S>::pivot;
+    S mag[kMaxRows];
+    for (int i = 0; i < kMaxRows; ++i) {
+      const S g = -s * col[i];
+      const S ag = std::fabs(g);
+      const bool blocks = ag > ptol;
+      // Step to the lower bound (g < 0) or to the upper one (g > 0; inf for slacks): of the two
+      // quotients the one toward the bound being approached is the non-negative one, so their
+      // maximum is the step (clamped at 0 against round-off) without a branch on the sign.
+      const S gs = blocks ? g : S(1);
+      const S to_lower = (beta_(i) - basic_lo_[i]) / -gs;
+      const S to_upper = (basic_hi_[i] - beta_(i)) / gs;
+      const S lim = to_lower > to_upper ? to_lower : to_upper;
+      limit_[i] = blocks ? (lim < 0 ? S(0) : lim) : inf;
+      mag[i] = blocks ? ag : S(0);
     }
-    return 0;
+    // Selections without data-dependent branches (mispredicted ones cost more than the arithmetic):
+    // the least limit, then among the rows at it the largest pivot.
+    S least = inf;
+    for (int i = 0; i < m_; ++i) {
+      least = limit_[i] < least ? limit_[i] : least;
+    }
+    if (!(least < own)) {
+      return -1;
+    }
+    int leave_row = 0;
+    S best_pivot = -1;
+    for (int i = 0; i < m_; ++i) {
+      const S key = limit_[i] == least ? mag[i] : S(-1);
+      leave_row = key > best_pivot ? i : leave_row;
+      best_pivot = key > best_pivot ? key : best_pivot;
+    }
+    return leave_row;
+  }
+  void setBasic(int row, int j) {
+    basis_[row] = j;
+    row_[j] = row;
+    basic_[j] = true;
+    basic_lo_[row] = lowerOf(j);
+    basic_hi_[row] = upperOf(j);
   }
 
   void initialize() {
@@ -317,7 +337,6 @@ class LexicographicSimplex {
       lo_v_[j] = j < n_ ? lo_(j) : S(0);
       hi_v_[j] = j < n_ ? hi_(j) : std::numeric_limits<S>::infinity();
       basic_[j] = false;
-      fixed_[j] = false;
       S v = lowerOf(j);
       if (j < n_ && has_start_) {
         v = start_(j) < lo_(j) ? lo_(j) : (start_(j) > hi_(j) ? hi_(j) : start_(j));
@@ -339,38 +358,47 @@ class LexicographicSimplex {
       for (int k = 0; k < m_; ++k) {
         T_(i, n_ + k) = k == i ? sign : S(0);
       }
-      basis_[i] = r >= 0 ? n_ + m_ + i : n_ + i;
-      basic_[basis_[i]] = true;
+      setBasic(i, r >= 0 ? n_ + m_ + i : n_ + i);
       beta_(i) = sign * r;
     }
     level_ = 0;
     refreshReducedCosts(0);
   }
 
-  void removeCandidate(int j) {
-    up_[j] = 0;
-    inside_[j] = 0;
-    for (int c = 0; c < ncand_; ++c) {
-      if (cand_[c] == j) {
-        cand_[c] = cand_[--ncand_];
-        return;
-      }
-    }
+  // Fixes the candidates whose reduced cost on the finished level is significant: they are no
+  // longer candidates (their multipliers become 0) until the end of the solve. Fixed-width array
+  // expressions (a candidate has |up_| + inside_ = 1, anything else 0).
+  void fixSignificant() {
+    using Row = Eigen::Array<S, kPricedVars, 1>;
+    const S tol = SimplexTolerances<S>::cost;
+    Eigen::Map<Row> up(up_);
+    Eigen::Map<Row> inside(inside_);
+    const Row keep = (Eigen::Map<const Row>(rc_).abs() <= tol).template cast<S>();
+    up *= keep;
+    inside *= keep;
   }
 
-  // Fixes the candidates whose reduced cost on the finished level is significant.
-  void fixSignificant() {
-    const S tol = SimplexTolerances<S>::cost;
-    for (int c = 0; c < ncand_;) {
-      const int j = cand_[c];
-      if (std::fabs(reducedCost(j)) > tol) {
-        fixed_[j] = true;
-        up_[j] = 0;
-        inside_[j] = 0;
-        cand_[c] = cand_[--ncand_];
-      } else {
-        ++c;
+  // The least value a level can take is reached when each of its cost variables sits at its best
+  // bound (the lower one for a positive cost, the upper one for a negative cost; weights are never
+  // negative): the level is then optimal without pricing. This is how a level usually ends: its
+  // rows met exactly (elastic slacks at 0), or its scale at 1. Only non-basic variables count (a
+  // basic one at its bound would be degenerate, and could drift off it along tiny pivots).
+  bool atBestBounds(int l) const {
+    for (int k = 0; k < ncost_[l]; ++k) {
+      const int j = cost_var_[l][k];
+      const S target = cost_val_[l][k] > 0 ? lowerOf(j) : upperOf(j);
+      if (basic_[j] || value_(j) != target) {
+        return false;
       }
+    }
+    return true;
+  }
+  // Holds those variables there from then on, so the level keeps its optimum exactly whatever the
+  // later levels move (no reduced-cost fixing needed).
+  void holdAtBestBounds(int l) {
+    for (int k = 0; k < ncost_[l]; ++k) {
+      const int j = cost_var_[l][k];
+      clearRate(j);
     }
   }
 
@@ -383,6 +411,10 @@ class LexicographicSimplex {
     while (level_ + 1 < levels_) {
       ++level_;
       const int l = level_;
+      if (atBestBounds(l)) {
+        holdAtBestBounds(l);
+        continue;
+      }
       bool basic_cost = false;
       bool improving = false;
       for (int k = 0; k < ncost_[l]; ++k) {
@@ -391,7 +423,7 @@ class LexicographicSimplex {
           basic_cost = true;
           break;
         }
-        if (fixed_[j] || upperOf(j) - lowerOf(j) <= 0) {
+        if (!isCandidate(j)) {  // (fixed, or fixed by its bounds)
           continue;
         }
         const S c = cost_val_[l][k];
@@ -404,9 +436,8 @@ class LexicographicSimplex {
       }
       for (int k = 0; k < ncost_[l]; ++k) {
         const int j = cost_var_[l][k];
-        if (!fixed_[j] && std::fabs(cost_val_[l][k]) > tol) {
-          fixed_[j] = true;
-          removeCandidate(j);
+        if (std::fabs(cost_val_[l][k]) > tol) {
+          clearRate(j);
         }
       }
     }
@@ -438,11 +469,14 @@ class LexicographicSimplex {
     for (int j = 0; j < n_; ++j) {
       rc_[j] -= t[j];
     }
+    // p's and q's entries, in fixed-width loops (past m_ the row's entries are 0).
     S* const rp = rc_ + n_;
-    S* const rq = rc_ + n_ + m_;
     const S* const ts = t + n_;
-    for (int k = 0; k < m_; ++k) {
+    for (int k = 0; k < kMaxRows; ++k) {
       rp[k] += ts[k];
+    }
+    S* const rq = rc_ + n_ + m_;
+    for (int k = 0; k < kMaxRows; ++k) {
       rq[k] -= ts[k];
     }
   }
@@ -507,14 +541,15 @@ class LexicographicSimplex {
   S lo_v_[kMaxVars]{};  // bounds of every variable (elastic slacks: [0, inf))
   S hi_v_[kMaxVars]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
+  S basic_lo_[kMaxRows]{};  // bounds of the basic variables, by row
+  S basic_hi_[kMaxRows]{};
+  S limit_[kMaxRows]{};  // ratio test: the step at which each row's basic variable blocks
   Eigen::Matrix<S, kMaxVars, 1> value_;
   int basis_[kMaxRows]{};
+  int row_[kMaxVars]{};  // row of each basic variable
   bool basic_[kMaxVars]{};
-  bool fixed_[kMaxVars]{};  // excluded from entering: would worsen a finished level
-  int cand_[kMaxVars]{};    // candidates for entering
   S up_[kPricedVars]{};  // pricing multipliers by state (setRate), 0 unless a candidate
   S inside_[kPricedVars]{};
-  int ncand_{0};
   int cost_var_[kMaxLevels][kMaxVars]{};  // per level, the variables with a non-zero cost
   S cost_val_[kMaxLevels][kMaxVars]{};
   int ncost_[kMaxLevels]{};
