@@ -259,6 +259,11 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   double worst_ang_excess = 0.0;
   double worst_rp_perp = 0.0;  // roll/pitch torque across the demand, normalized
   double worst_lat_perp = 0.0;
+  // By demand class: the first priority level the optimum cannot give in full (where the demand
+  // saturates), per method the mean angular acceleration error and L1 error per axis class.
+  int class_count[4] = {};
+  double class_accel[3][4] = {};
+  double class_err[3][4][4] = {};
   while (samples < 10000) {
     ++tried;
     const Vec3 torque(0.25f * U(rng), 0.25f * U(rng), 0.12f * U(rng));
@@ -278,6 +283,13 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     ASSERT_NEAR(ref.achieved(0), ref.scale[0] * d(0), 1e-8) << "sample " << samples;
     ASSERT_NEAR(ref.achieved(1), ref.scale[0] * d(1), 1e-8) << "sample " << samples;
     opt_stats.add(opt);
+    int cut = 3;
+    for (int k = 3; k >= 0; --k) {
+      if (ref.scale[static_cast<size_t>(k)] < 1.0 - 1e-9 || ref.distance[static_cast<size_t>(k)] > 1e-9) {
+        cut = k;
+      }
+    }
+    ++class_count[cut];
     std::array<double, 4> errors[3];
     for (int m = 0; m < 3; ++m) {
       alloc.setMethod(methods[m]);
@@ -292,6 +304,10 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
           (d.head<3>() - o.torque_achieved.cast<double>()).cwiseQuotient(inertia) * torque_scale;
       stats[m].accel_sum += accel_err.norm();
       stats[m].accel_max = std::max(stats[m].accel_max, accel_err.norm());
+      class_accel[m][cut] += accel_err.norm();
+      for (int k = 0; k < 4; ++k) {
+        class_err[m][cut][k] += e[static_cast<size_t>(k)];
+      }
       const double angle = angleDeg(d(0), d(1), w(0), w(1));
       stats[m].rp_angle_sum += angle;
       stats[m].rp_angle_max = std::max(stats[m].rp_angle_max, angle);
@@ -367,13 +383,44 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
               "worst across: %.3g\n",
               worst_rp_perp, lateral_scaled, worst_lat_perp);
 
+  std::printf("by demand class (first level the optimum cannot give in full): samples, mean "
+              "ang.acc error rad/s2 and mean L1 error per axis class, per method\n");
+  for (int c = 0; c < 4; ++c) {
+    std::printf("saturates at %-10s %5d", classes[c], class_count[c]);
+    for (int m = 0; m < 3; ++m) {
+      const double n = class_count[c] > 0 ? class_count[c] : 1;
+      std::printf(" | %s %.2f", names[m], class_accel[m][c] / n);
+      for (int k = 0; k < 4; ++k) {
+        std::printf(" %.4f", class_err[m][c][k] / n);
+      }
+    }
+    std::printf("\n");
+  }
+
   // Aggregate: ours within 1 % of the optimum on the angular part, and at least as good as both
-  // baselines on every priority class that ranks above lateral thrust; lateral thrust is what the
-  // priority gives away, so it is only reported (see docs/performance.md).
+  // baselines on every priority class that ranks above lateral thrust. Lateral thrust is what the
+  // priority gives away first: there the optimum itself is worse than the baselines, and ours is
+  // held to the optimum instead (docs/allocation.md, "Quality requirement").
   EXPECT_LE(stats[0].ang_sum, 1.01 * opt_stats.ang_sum + 1e-6 * samples);
+  EXPECT_LE(stats[0].sum[3], 1.01 * opt_stats.sum[3]);
   for (int m = 1; m < 3; ++m) {
     for (int k = 0; k < 3; ++k) {
       EXPECT_LE(stats[0].sum[k], stats[m].sum[k]) << names[m] << " " << classes[k];
+    }
+  }
+  // By demand class: whichever level saturates first, ours loses the least angular acceleration,
+  // and is no worse on that level and the ones above it (lateral thrust excepted, as above; the
+  // levels below are what the saturated one takes its authority from).
+  for (int c = 0; c < 4; ++c) {
+    if (class_count[c] == 0) {
+      continue;
+    }
+    for (int m = 1; m < 3; ++m) {
+      EXPECT_LE(class_accel[0][c], class_accel[m][c]) << names[m] << " demand class " << c;
+      for (int k = 0; k <= std::min(c, 2); ++k) {
+        EXPECT_LE(class_err[0][c][k], class_err[m][c][k] + 1e-6 * class_count[c])
+            << names[m] << " demand class " << c << " axis class " << k;
+      }
     }
   }
 }
