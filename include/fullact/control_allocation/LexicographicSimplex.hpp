@@ -119,7 +119,6 @@ class LexicographicSimplex {
     }
     initialize();  // (level 0's reduced costs are fresh)
 
-    const int nvars = n_ + 2 * m_;
     S col[kMaxRows];
     // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
     // every non-basic column whose reduced cost on it is significant is fixed where it is, since
@@ -130,10 +129,13 @@ class LexicographicSimplex {
     for (int j = 0; j < kPricedVars; ++j) {
       clearRate(j);
     }
-    for (int j = 0; j < nvars; ++j) {
-      if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
+    for (int j = 0; j < n_; ++j) {
+      if (upperOf(j) - lowerOf(j) > 0) {
         setRate(j);
       }
+    }
+    for (int i = 0; i < m_; ++i) {  // the slack of each row that is not basic, at 0
+      setRate(basis_[i] < n_ + m_ ? n_ + m_ + i : n_ + i);
     }
     bool fresh = true;  // the level's reduced costs were just computed, not updated
     bool moved = true;  // the iterate changed since the level was last checked for its best bounds
@@ -332,17 +334,24 @@ class LexicographicSimplex {
   }
 
   void initialize() {
-    const int nvars = n_ + 2 * m_;
-    for (int j = 0; j < nvars; ++j) {
-      lo_v_[j] = j < n_ ? lo_(j) : S(0);
-      hi_v_[j] = j < n_ ? hi_(j) : std::numeric_limits<S>::infinity();
+    for (int j = 0; j < kMaxVars; ++j) {
       basic_[j] = false;
-      S v = lowerOf(j);
-      if (j < n_ && has_start_) {
-        v = start_(j) < lo_(j) ? lo_(j) : (start_(j) > hi_(j) ? hi_(j) : start_(j));
-      }
+    }
+    for (int j = 0; j < n_; ++j) {
+      const S lo = lo_(j);
+      const S hi = hi_(j);
+      lo_v_[j] = lo;
+      hi_v_[j] = hi;
+      const S start = has_start_ ? start_(j) : lo;
+      const S v = start < lo ? lo : (start > hi ? hi : start);
       value_(j) = v;
-      state_[j] = v <= lowerOf(j) ? kAtLower : (v >= upperOf(j) ? kAtUpper : kInterior);
+      state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
+    }
+    for (int j = n_; j < n_ + 2 * m_; ++j) {  // elastic slacks: [0, inf), at 0
+      lo_v_[j] = 0;
+      hi_v_[j] = std::numeric_limits<S>::infinity();
+      value_(j) = 0;
+      state_[j] = kAtLower;
     }
     for (int i = 0; i < m_; ++i) {
       S r = b_(i);
