@@ -2,6 +2,8 @@
 // on a fixed set of random demands that are not attainable (the slow path) and on attainable ones.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
 #include <vector>
 
@@ -55,6 +57,40 @@ void runAllocation(benchmark::State& state, const char* file, AllocationMethod m
   state.counters["pivots"] = benchmark::Counter(pivots, benchmark::Counter::kAvgIterations);
 }
 
+// Latency per demand rather than the mean: every call is timed on its own (the clock adds some
+// tens of ns), the demands in the same order as above. Each demand's time is its median over the
+// passes; the counters give the distribution of those medians over the 1024 demands (ns).
+void allocationLatency(benchmark::State& state, const char* file) {
+  ControlAllocator a;
+  a.setEffectiveness(test::loadEffectiveness(file));
+  const std::vector<Demand> set = demands(a, false);
+  std::vector<std::vector<float>> times(set.size());
+  size_t k = 0;
+  for (auto _ : state) {
+    const Demand& d = set[k];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(a.allocate(d.torque, d.thrust));
+    const auto t1 = std::chrono::steady_clock::now();
+    times[k].push_back(std::chrono::duration<float, std::nano>(t1 - t0).count());
+    k = (k + 1) & 1023;
+  }
+  std::vector<float> medians;
+  for (std::vector<float>& t : times) {
+    if (!t.empty()) {
+      std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
+      medians.push_back(t[t.size() / 2]);
+    }
+  }
+  std::sort(medians.begin(), medians.end());
+  auto at = [&](double q) {
+    return static_cast<double>(medians[static_cast<size_t>(q * static_cast<double>(medians.size() - 1))]);
+  };
+  state.counters["p50_ns"] = at(0.5);
+  state.counters["p90_ns"] = at(0.9);
+  state.counters["p99_ns"] = at(0.99);
+  state.counters["max_ns"] = at(1.0);
+}
+
 void lateralTable(benchmark::State& state, const char* file) {
   const Effectiveness eff = test::loadEffectiveness(file);
   LateralThrustLimit lim;
@@ -81,4 +117,6 @@ BENCHMARK_CAPTURE(runAllocation, octo8_pinv_clip_infeasible, "omni_octo.params",
                   AllocationMethod::PseudoInverseClip, false);
 BENCHMARK_CAPTURE(runAllocation, octo8_seq_desat_infeasible, "omni_octo.params",
                   AllocationMethod::SequentialDesaturation, false);
+BENCHMARK_CAPTURE(allocationLatency, hexa6_prioritized_infeasible, "paper_hexa.params");
+BENCHMARK_CAPTURE(allocationLatency, octo8_prioritized_infeasible, "omni_octo.params");
 BENCHMARK_CAPTURE(lateralTable, hexa6_startup_table, "paper_hexa.params")->Unit(benchmark::kMillisecond);
