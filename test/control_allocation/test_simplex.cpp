@@ -20,12 +20,9 @@ class Simplex : public ::testing::Test {
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(Simplex, Scalars);
 
-}  // namespace
-
 // Row x0 + x1 = 4 held at level 0, then maximize x0 + 2 x1 with x in [0, 3]^2: x = (1, 3).
-TYPED_TEST(Simplex, SecondLevelOptimizesAmongTheFirstLevelsOptima) {
-  using S = TypeParam;
-  typename TestFixture::Lp lp;
+template <typename Lp>
+void buildTwoLevelExample(Lp& lp) {
   lp.reset(1, 2, 2);
   lp.setCoefficient(0, 0, 1);
   lp.setCoefficient(0, 1, 1);
@@ -35,6 +32,15 @@ TYPED_TEST(Simplex, SecondLevelOptimizesAmongTheFirstLevelsOptima) {
   lp.setBounds(1, 0, 3);
   lp.setCost(1, 0, -1);
   lp.setCost(1, 1, -2);
+}
+
+}  // namespace
+
+// The two-level example: the second level picks (1, 3) among the first level's optima.
+TYPED_TEST(Simplex, SecondLevelOptimizesAmongTheFirstLevelsOptima) {
+  using S = TypeParam;
+  typename TestFixture::Lp lp;
+  buildTwoLevelExample(lp);
   ASSERT_EQ(lp.solve(32), TestFixture::Lp::Status::Optimal);
   EXPECT_NEAR(lp.x(0), S(1), TestFixture::kTol);
   EXPECT_NEAR(lp.x(1), S(3), TestFixture::kTol);
@@ -45,15 +51,7 @@ TYPED_TEST(Simplex, AnyStartReachesTheSameOptimum) {
   using S = TypeParam;
   for (const S start : {S(0.5), S(2.5), S(-7), S(9)}) {
     typename TestFixture::Lp lp;
-    lp.reset(1, 2, 2);
-    lp.setCoefficient(0, 0, 1);
-    lp.setCoefficient(0, 1, 1);
-    lp.setRhs(0, 4);
-    lp.setWeight(0, 0, 1);
-    lp.setBounds(0, 0, 3);
-    lp.setBounds(1, 0, 3);
-    lp.setCost(1, 0, -1);
-    lp.setCost(1, 1, -2);
+    buildTwoLevelExample(lp);
     lp.setStart(0, start);
     lp.setStart(1, start);
     ASSERT_EQ(lp.solve(32), TestFixture::Lp::Status::Optimal) << start;
@@ -132,15 +130,7 @@ TYPED_TEST(Simplex, BadInputIsRefused) {
 TYPED_TEST(Simplex, IterationCapLeavesABoundedIterate) {
   using S = TypeParam;
   typename TestFixture::Lp lp;
-  lp.reset(1, 2, 2);
-  lp.setCoefficient(0, 0, 1);
-  lp.setCoefficient(0, 1, 1);
-  lp.setRhs(0, 4);
-  lp.setWeight(0, 0, 1);
-  lp.setBounds(0, 0, 3);
-  lp.setBounds(1, 0, 3);
-  lp.setCost(1, 0, -1);
-  lp.setCost(1, 1, -2);
+  buildTwoLevelExample(lp);
   EXPECT_EQ(lp.solve(0), TestFixture::Lp::Status::IterationLimit);
   EXPECT_EQ(lp.iterations(), 0);
   for (int j = 0; j < 2; ++j) {
