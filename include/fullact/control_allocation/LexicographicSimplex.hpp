@@ -244,6 +244,12 @@ class LexicographicSimplex {
   // (+dj), down from its upper bound (-dj), or, inside its bounds, against dj (-|dj|), i.e.
   // up_ dj - inside_ |dj|, with the multipliers kept per variable (0 for a non-candidate) so that
   // pricing is branch-free and vectorizes, as it is most of the solver's time.
+  void setRate(int j) {
+    static constexpr S kUp[3] = {S(1), S(-1), S(0)};  // by State
+    static constexpr S kInside[3] = {S(0), S(0), S(1)};
+    up_[j] = kUp[state_[j]];
+    inside_[j] = kInside[state_[j]];
+  }
   bool isCandidate(int j) const { return up_[j] != 0 || inside_[j] != 0; }
   void clearRate(int j) {
     up_[j] = 0;
@@ -276,19 +282,13 @@ class LexicographicSimplex {
     }
     return -1;
   }
-  void setRate(int j) {
-    static constexpr S kUp[3] = {S(1), S(-1), S(0)};  // by State
-    static constexpr S kInside[3] = {S(0), S(0), S(1)};
-    up_[j] = kUp[state_[j]];
-    inside_[j] = kInside[state_[j]];
-  }
   // Reduced cost of variable j on the level being optimized.
   S reducedCost(int j) const { return rc_[j]; }
 
   // Row leaving the basis when the entering variable moves by s (its tableau column `col`, 0 past
   // the last row), or -1 when its own bound, `own` away, comes first (ties go to the bound). Among
   // rows that block at the same step the largest pivot wins, then the lowest row. Every row's limit
-  // is computed without branches (vectorized), then they are compared.
+  // is computed without branches, then they are compared.
   int ratioTest(S s, const S* col, S own) {
     const S inf = std::numeric_limits<S>::infinity();
     const S ptol = SimplexTolerances<S>::pivot;
@@ -388,8 +388,8 @@ class LexicographicSimplex {
   }
 
   // The least value a level can take is reached when each of its cost variables sits at its best
-  // bound (the lower one for a positive cost, the upper one for a negative cost; weights are never
-  // negative): the level is then optimal without pricing. This is how a level usually ends: its
+  // bound (the lower one for a positive cost, the upper one for a negative cost, which a slack never
+  // reaches): the level is then optimal without pricing. This is how a level usually ends: its
   // rows met exactly (elastic slacks at 0), or its scale at 1. Only non-basic variables count (a
   // basic one at its bound would be degenerate, and could drift off it along tiny pivots).
   bool atBestBounds(int l) const {
