@@ -83,7 +83,8 @@ void allocationLatency(benchmark::State& state, const char* file) {
   }
   std::sort(medians.begin(), medians.end());
   auto at = [&](double q) {
-    return static_cast<double>(medians[static_cast<size_t>(q * static_cast<double>(medians.size() - 1))]);
+    const double last = static_cast<double>(medians.size() - 1);
+    return static_cast<double>(medians[static_cast<size_t>(q * last)]);
   };
   state.counters["p50_ns"] = at(0.5);
   state.counters["p90_ns"] = at(0.9);

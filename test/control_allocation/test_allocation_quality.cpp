@@ -260,10 +260,9 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   double worst_rp_perp = 0.0;  // roll/pitch torque across the demand, normalized
   double worst_lat_perp = 0.0;
   // By demand class: the first priority level the optimum cannot give in full (where the demand
-  // saturates), per method the mean angular acceleration error and L1 error per axis class.
+  // saturates), the same statistics per method.
   int class_count[4] = {};
-  double class_accel[3][4] = {};
-  double class_err[3][4][4] = {};
+  Stats by_class[3][4];
   while (samples < 10000) {
     ++tried;
     const Vec3 torque(0.25f * U(rng), 0.25f * U(rng), 0.12f * U(rng));
@@ -283,11 +282,10 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     ASSERT_NEAR(ref.achieved(0), ref.scale[0] * d(0), 1e-8) << "sample " << samples;
     ASSERT_NEAR(ref.achieved(1), ref.scale[0] * d(1), 1e-8) << "sample " << samples;
     opt_stats.add(opt);
-    int cut = 3;
-    for (int k = 3; k >= 0; --k) {
-      if (ref.scale[static_cast<size_t>(k)] < 1.0 - 1e-9 || ref.distance[static_cast<size_t>(k)] > 1e-9) {
-        cut = k;
-      }
+    int cut = 0;
+    while (cut < 3 && ref.scale[static_cast<size_t>(cut)] > 1.0 - 1e-9 &&
+           ref.distance[static_cast<size_t>(cut)] < 1e-9) {
+      ++cut;
     }
     ++class_count[cut];
     std::array<double, 4> errors[3];
@@ -300,14 +298,12 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
       std::array<double, 4>& e = errors[m];
       e = classErrors(d, w, level);
       stats[m].add(e);
+      by_class[m][cut].add(e);
       const Eigen::Vector3d accel_err =
           (d.head<3>() - o.torque_achieved.cast<double>()).cwiseQuotient(inertia) * torque_scale;
       stats[m].accel_sum += accel_err.norm();
       stats[m].accel_max = std::max(stats[m].accel_max, accel_err.norm());
-      class_accel[m][cut] += accel_err.norm();
-      for (int k = 0; k < 4; ++k) {
-        class_err[m][cut][k] += e[static_cast<size_t>(k)];
-      }
+      by_class[m][cut].accel_sum += accel_err.norm();
       const double angle = angleDeg(d(0), d(1), w(0), w(1));
       stats[m].rp_angle_sum += angle;
       stats[m].rp_angle_max = std::max(stats[m].rp_angle_max, angle);
@@ -389,9 +385,9 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     std::printf("saturates at %-10s %5d", classes[c], class_count[c]);
     for (int m = 0; m < 3; ++m) {
       const double n = class_count[c] > 0 ? class_count[c] : 1;
-      std::printf(" | %s %.2f", names[m], class_accel[m][c] / n);
+      std::printf(" | %s %.2f", names[m], by_class[m][c].accel_sum / n);
       for (int k = 0; k < 4; ++k) {
-        std::printf(" %.4f", class_err[m][c][k] / n);
+        std::printf(" %.4f", by_class[m][c].sum[k] / n);
       }
     }
     std::printf("\n");
@@ -416,9 +412,10 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
       continue;
     }
     for (int m = 1; m < 3; ++m) {
-      EXPECT_LE(class_accel[0][c], class_accel[m][c]) << names[m] << " demand class " << c;
+      EXPECT_LE(by_class[0][c].accel_sum, by_class[m][c].accel_sum)
+          << names[m] << " demand class " << c;
       for (int k = 0; k <= std::min(c, 2); ++k) {
-        EXPECT_LE(class_err[0][c][k], class_err[m][c][k] + 1e-6 * class_count[c])
+        EXPECT_LE(by_class[0][c].sum[k], by_class[m][c].sum[k] + 1e-6 * class_count[c])
             << names[m] << " demand class " << c << " axis class " << k;
       }
     }
