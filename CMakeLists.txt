@@ -31,16 +31,22 @@ if(FULLACT_SANITIZE)
 endif()
 
 # ---- the library ------------------------------------------------------------------------------
-add_library(fullact STATIC)
-add_library(fullact::fullact ALIAS fullact)
-target_include_directories(fullact PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(fullact PUBLIC Eigen3::Eigen)
-target_compile_features(fullact PUBLIC cxx_std_17)
+# One static library per module (src/<module>, include/fullact/<module>), each linking only the
+# modules it really uses, as PX4's px4_add_library; `fullact` is the umbrella that links them all.
+# A board may add its own parameter definitions to the one parameter table (PX4 builds a table per
+# board); the SITL's plant parameters live with the SITL board.
+set(FULLACT_BOARD_PARAM_DIR "" CACHE PATH "Folder with the board's parameter .def file")
+set(FULLACT_BOARD_PARAM_FILE "" CACHE STRING "Board parameter .def file name inside that folder")
+if(FULLACT_BUILD_BOARDS AND NOT FULLACT_BOARD_PARAM_FILE)
+  set(FULLACT_BOARD_PARAM_DIR ${CMAKE_CURRENT_SOURCE_DIR}/boards/sitl/params)
+  set(FULLACT_BOARD_PARAM_FILE sih.def)
+endif()
 # Firmware rules: float maths must not silently promote to double, no exceptions or RTTI needed.
-target_compile_options(fullact PRIVATE ${FULLACT_WARNINGS} -Wdouble-promotion -fno-exceptions -fno-rtti)
+set(FULLACT_LIBRARY_OPTIONS ${FULLACT_WARNINGS} -Wdouble-promotion -fno-exceptions -fno-rtti)
 add_subdirectory(src)
+add_library(fullact INTERFACE)
+add_library(fullact::fullact ALIAS fullact)
+target_link_libraries(fullact INTERFACE ${FULLACT_MODULES})
 
 # ---- host boards ----------------------------------------------------------------------------------
 # boards/common (parameter files on a host) needs nothing but the library; the tests use it too.
@@ -58,10 +64,14 @@ endif()
 # ---- install and package export ---------------------------------------------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS fullact EXPORT fullactTargets
+install(TARGETS fullact ${FULLACT_MODULES} EXPORT fullactTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/fullact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(FULLACT_BOARD_PARAM_FILE)
+  install(FILES ${FULLACT_BOARD_PARAM_DIR}/${FULLACT_BOARD_PARAM_FILE}
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fullact/board)
+endif()
 install(EXPORT fullactTargets NAMESPACE fullact:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fullact)
 configure_package_config_file(cmake/fullactConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/fullactConfig.cmake

@@ -1,12 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# fullact_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...]): one gtest executable, its tests
-# registered with ctest individually so failures name the case.
+# fullact_add_test(<name> SOURCES ... [MODULES ...] [LIBS ...] [LABELS ...]): one gtest executable,
+# its tests registered with ctest individually so failures name the case. A module's test links only
+# that module (MODULES), so it also proves the module builds with its declared dependencies; without
+# MODULES it links the whole library.
 function(fullact_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;MODULES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE fullact::fullact GTest::gtest GTest::gtest_main ${T_LIBS})
+  set(modules fullact::fullact)
+  if(T_MODULES)
+    list(TRANSFORM T_MODULES PREPEND "fullact::" OUTPUT_VARIABLE modules)
+  endif()
+  target_link_libraries(${name} PRIVATE ${modules} GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
   target_compile_options(${name} PRIVATE ${FULLACT_WARNINGS})
   target_compile_definitions(${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -23,6 +29,11 @@ add_subdirectory(position_control)
 add_subdirectory(attitude_control)
 add_subdirectory(rate_control)
 add_subdirectory(parameters)
+add_subdirectory(takeoff)
+add_subdirectory(land_detector)
+add_subdirectory(derivative_estimator)
+add_subdirectory(commander)
+add_subdirectory(layering)
 add_subdirectory(flight_controller)
 if(FULLACT_BUILD_BOARDS)
   add_subdirectory(boards)

@@ -43,9 +43,9 @@ ParamFileResult loadParamFile(ParameterStore& store, const std::string& path,
 
 std::string paramsToString(const ParameterStore& store, const ParamWriteOptions& options) {
   size_t needed = 0;
-  writeParamsText(store, nullptr, 0, &needed, options);
+  (void)writeParamsText(store, nullptr, 0, &needed, options);  // sizing: refused by design
   std::string s(needed + 1, '\0');
-  writeParamsText(store, s.data(), s.size(), &needed, options);
+  (void)writeParamsText(store, s.data(), s.size(), &needed, options);  // sized to fit
   s.resize(needed);
   return s;
 }

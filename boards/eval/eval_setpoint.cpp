@@ -112,7 +112,9 @@ json evalSetpoint(const json& req) {
   tp.hover_thrust = number(req, "hover", 0.5f, 1e-6f, 1.f);
 
   LateralThrustLimit limit;
-  limit.setConstant(number(req, "lat_max", 0.2f, 0.f, 10.f));
+  if (!limit.setConstant(number(req, "lat_max", 0.2f, 0.f, 10.f))) {
+    fail("lat_max: must be finite and >= 0");
+  }
 
   AttitudeSetpointInput in;
   in.thrust_ned = vector<3>(req, "thrust");

@@ -136,9 +136,10 @@ nlohmann::json evalAllocationOp(const nlohmann::json& line) {
     const Vec3 force = vec3(line, "force_N");
     const Vec3 moment = vec3(line, "moment_Nm");
     ControlAllocator alloc;
-    alloc.setEffectiveness(eff);
-    alloc.setMethod(methodOf(line, af.method));
-    if (!alloc.setPriority(static_cast<int32_t>(af.priority))) {
+    if (!alloc.setEffectiveness(eff)) {
+      fail("the airframe has no valid geometry");
+    }
+    if (!alloc.setParams({methodOf(line, af.method), static_cast<AllocationPriority>(af.priority)})) {
       fail("CA_PRIO of the airframe out of range");
     }
     const AllocationOutput o = alloc.allocate(moment / tscale, force / fmax);

@@ -2,29 +2,45 @@
 
 namespace fullact {
 
-Result AttitudeControl::setProportionalGain(const Vec3& p, float yaw_weight) {
-  if (!p.allFinite() || (p.array() < 0.f).any()) {
-    return Result::failure("attitude gains must be finite and >= 0");
+Result AttitudeControlParams::validate() const {
+  if (!gain.allFinite() || (gain.array() < 0.f).any()) {
+    return Result::failure("MC_ROLL_P, MC_PITCH_P, MC_YAW_P: attitude gains must be finite and >= 0");
   }
   if (!(yaw_weight >= 0.f) || !(yaw_weight <= 1.f)) {
-    return Result::failure("yaw weight must be in [0, 1]");
+    return Result::failure("MC_YAW_WEIGHT: yaw weight must be in [0, 1]");
   }
-  proportional_gain_ = p;
-  yaw_w_ = yaw_weight;
-  // The weight scales the yaw part of the error quaternion; dividing the gain restores p.z for an
-  // error that is pure yaw (PX4 does the same).
-  if (yaw_w_ > 1e-4f) {
-    proportional_gain_.z() /= yaw_w_;
+  if (!rate_max.allFinite() || !(rate_max.array() > 0.f).all()) {
+    return Result::failure("MC_*RATE_MAX: rate limits must be finite and > 0");
   }
   return Result::success();
 }
 
-Result AttitudeControl::setRateLimit(const Vec3& rate_limit) {
-  if (!rate_limit.allFinite() || !(rate_limit.array() > 0.f).all()) {
-    return Result::failure("rate limits must be finite and > 0");
+Result AttitudeControl::setParams(const AttitudeControlParams& params) {
+  const Result r = params.validate();
+  if (!r) {
+    return r;
   }
-  rate_limit_ = rate_limit;
+  params_ = params;
+  proportional_gain_ = params_.gain;
+  // The weight scales the yaw part of the error quaternion; dividing the gain restores p.z for an
+  // error that is pure yaw (PX4 does the same).
+  if (params_.yaw_weight > 1e-4f) {
+    proportional_gain_.z() /= params_.yaw_weight;
+  }
   return Result::success();
+}
+
+Result AttitudeControl::setProportionalGain(const Vec3& p, float yaw_weight) {
+  AttitudeControlParams n = params_;
+  n.gain = p;
+  n.yaw_weight = yaw_weight;
+  return setParams(n);
+}
+
+Result AttitudeControl::setRateLimit(const Vec3& rate_limit) {
+  AttitudeControlParams n = params_;
+  n.rate_max = rate_limit;
+  return setParams(n);
 }
 
 Result AttitudeControl::setAttitudeSetpoint(const Quat& qd, float yawspeed_setpoint) {
@@ -64,7 +80,7 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   }
   const float w = clampf(q_mix.w(), -1.f, 1.f);
   const float z = clampf(q_mix.z(), -1.f, 1.f);
-  qd = qd_red * Quat(std::cos(yaw_w_ * std::acos(w)), 0.f, 0.f, std::sin(yaw_w_ * std::asin(z)));
+  qd = qd_red * Quat(std::cos(params_.yaw_weight * std::acos(w)), 0.f, 0.f, std::sin(params_.yaw_weight * std::asin(z)));
 
   // Error quaternion in the body frame, shortest way round.
   Quat qe = q.inverse() * qd;
@@ -78,7 +94,7 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   rate_sp += (q.inverse() * Vec3::UnitZ()) * yawspeed_setpoint_;
 
   for (int i = 0; i < 3; ++i) {
-    rate_sp(i) = clampf(rate_sp(i), -rate_limit_(i), rate_limit_(i));
+    rate_sp(i) = clampf(rate_sp(i), -params_.rate_max(i), params_.rate_max(i));
   }
   return rate_sp;
 }

@@ -1,6 +1,6 @@
 #include "fullact/control_allocation/AttainableThrust.hpp"
 
-#include "fullact/control_allocation/LexicographicSimplex.hpp"
+#include "LexicographicSimplexImpl.hpp"
 
 namespace fullact {
 

@@ -1,5 +1,7 @@
 #include "fullact/control_allocation/ControlAllocator.hpp"
 
+#include "LexicographicSimplexImpl.hpp"
+
 namespace fullact {
 
 namespace {
@@ -60,19 +62,36 @@ void ControlAllocator::configureLp() {
   }
 }
 
-Result ControlAllocator::setMethod(int32_t ca_method) {
-  if (ca_method < 0 || ca_method > 2) {
+const char* toString(AllocationStatus s) {
+  switch (s) {
+    case AllocationStatus::Ok: return "ok";
+    case AllocationStatus::IterationLimit: return "iteration_limit";
+    case AllocationStatus::SolverFailed: return "solver_failed";
+  }
+  return "unknown";
+}
+
+Result ControlAllocatorParams::validate() const {
+  const int m = static_cast<int>(method);
+  const int p = static_cast<int>(priority);
+  if (m < 0 || m > 2) {
     return Result::failure("CA_METHOD out of range [0, 2]");
   }
-  method_ = static_cast<AllocationMethod>(ca_method);
+  if (p < 0 || p > 3) {
+    return Result::failure("CA_PRIO out of range [0, 3]");
+  }
   return Result::success();
 }
 
-Result ControlAllocator::setPriority(int32_t ca_prio) {
-  if (ca_prio < 0 || ca_prio > 3) {
-    return Result::failure("CA_PRIO out of range [0, 3]");
+Result ControlAllocator::setParams(const ControlAllocatorParams& params) {
+  const Result r = params.validate();
+  if (!r) {
+    return r;
   }
-  setPriority(static_cast<AllocationPriority>(ca_prio));
+  method_ = params.method;
+  if (params.priority != priority_) {
+    setPriority(params.priority);
+  }
   return Result::success();
 }
 
@@ -151,7 +170,8 @@ ControlAllocator::Rotors ControlAllocator::allocateSequentialDesaturation(const 
   return u.cwiseMax(lo).cwiseMin(hi);
 }
 
-ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, int& iterations) {
+ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, int& iterations,
+                                                              AllocationStatus& status) {
   const int n = eff_.rotorCount();
   const auto& B = eff_.matrix();
   const auto& P = eff_.pseudoInverse();
@@ -215,8 +235,15 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
     // optimum.
     lp_.setStart(j, u_pinv(j));
   }
-  lp_.solve(kMaxPivots);
+  using Lp = decltype(lp_);
+  const Lp::Status solved = lp_.solve(kMaxPivots);
   iterations = lp_.iterations();
+  if (solved == Lp::Status::IterationLimit) {
+    status = AllocationStatus::IterationLimit;  // the iterate is within the box: still usable
+  } else if (solved != Lp::Status::Optimal) {
+    status = AllocationStatus::SolverFailed;
+    return allocatePseudoInverseClip(d);
+  }
   Rotors u_lp = Rotors::Zero();
   for (int j = 0; j < n; ++j) {
     u_lp(j) = lp_.x(j);
@@ -263,7 +290,7 @@ AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& t
       break;
     case AllocationMethod::Prioritized:
     default:
-      u = allocatePrioritized(d, out.iterations);
+      u = allocatePrioritized(d, out.iterations, out.status);
       break;
   }
   const int n = eff_.rotorCount();

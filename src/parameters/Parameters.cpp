@@ -358,7 +358,7 @@ Result loadParamsText(ParameterStore& store, const char* text, size_t len, Param
     ParsedLine pl;
     const Result lr = parseLine(b, e, line_no, options, nullptr, &pl);
     if (lr && pl.has_param) {
-      store.set(pl.id, pl.value);
+      (void)store.set(pl.id, pl.value);  // validated in pass 1
       ++count;
     }
     return lr;

@@ -66,78 +66,100 @@ Vec2 constrainXY(const Vec2& v0, const Vec2& v1, float max) {
 
 }  // namespace control_math
 
-Result PositionControl::setPositionGains(const Vec3& p) {
-  if (!nonNegative(p)) {
-    return Result::failure("position gains must be finite and >= 0");
+Result PositionControlParams::validate() const {
+  if (!nonNegative(pos_p)) {
+    return Result::failure("MPC_XY_P, MPC_Z_P: position gains must be finite and >= 0");
   }
-  gain_pos_p_ = p;
-  return Result::success();
-}
-
-Result PositionControl::setVelocityGains(const Vec3& p, const Vec3& i, const Vec3& d) {
-  if (!nonNegative(p) || !nonNegative(i) || !nonNegative(d)) {
-    return Result::failure("velocity gains must be finite and >= 0");
+  if (!nonNegative(vel_p) || !nonNegative(vel_i) || !nonNegative(vel_d)) {
+    return Result::failure("MPC_*_VEL_*_ACC: velocity gains must be finite and >= 0");
   }
-  if (!(p.x() > 0.f) || !(p.y() > 0.f)) {
+  if (!(vel_p.x() > 0.f) || !(vel_p.y() > 0.f)) {
     // The tracking anti-windup gain is 2 / P_xy.
-    return Result::failure("horizontal velocity P gain must be > 0");
+    return Result::failure("MPC_XY_VEL_P_ACC: horizontal velocity P gain must be > 0");
   }
-  gain_vel_p_ = p;
-  gain_vel_i_ = i;
-  gain_vel_d_ = d;
+  if (!(vel_max_xy > 0.f) || !(vel_max_up > 0.f) || !(vel_max_down > 0.f) ||
+      !std::isfinite(vel_max_xy) || !std::isfinite(vel_max_up) || !std::isfinite(vel_max_down)) {
+    return Result::failure("MPC_XY_VEL_MAX, MPC_Z_VEL_MAX_UP/DN: velocity limits must be > 0");
+  }
+  if (!(thr_min >= 0.f) || !(thr_max <= 1.f) || !(thr_min < thr_max)) {
+    return Result::failure("MPC_THR_MIN, MPC_THR_MAX: thrust limits need 0 <= min < max <= 1");
+  }
+  if (!(hover_thrust > thr_min) || !(hover_thrust < thr_max)) {
+    return Result::failure("MPC_THR_HOVER: hover thrust must lie strictly between MPC_THR_MIN and "
+                           "MPC_THR_MAX");
+  }
+  if (!(thr_xy_margin >= 0.f) || !(thr_xy_margin < 1.f)) {
+    return Result::failure("MPC_THR_XY_MARG: horizontal thrust margin must be in [0, 1)");
+  }
+  if (!(tilt_max > 0.f) || !(tilt_max <= kPi / 2.f)) {
+    return Result::failure("MPC_TILTMAX_AIR: tilt limit must be in (0, 90] deg");
+  }
   return Result::success();
 }
 
-Result PositionControl::setVelocityLimits(float horizontal, float up, float down) {
-  if (!(horizontal > 0.f) || !(up > 0.f) || !(down > 0.f) || !std::isfinite(horizontal) ||
-      !std::isfinite(up) || !std::isfinite(down)) {
-    return Result::failure("velocity limits must be finite and > 0");
-  }
-  lim_vel_horizontal_ = horizontal;
-  lim_vel_up_ = up;
-  lim_vel_down_ = down;
-  return Result::success();
-}
-
-Result PositionControl::setThrustLimits(float min, float max) {
-  if (!(min >= 0.f) || !(max <= 1.f) || !(min < max)) {
-    return Result::failure("thrust limits need 0 <= min < max <= 1");
-  }
-  if (!(hover_thrust_ > min) || !(hover_thrust_ < max)) {
-    return Result::failure("thrust limits must enclose the hover thrust");
-  }
-  lim_thr_min_ = min;
-  lim_thr_max_ = max;
-  return Result::success();
-}
-
-Result PositionControl::setHorizontalThrustMargin(float margin) {
-  if (!(margin >= 0.f) || !(margin < 1.f)) {
-    return Result::failure("horizontal thrust margin must be in [0, 1)");
-  }
-  lim_thr_xy_margin_ = margin;
-  return Result::success();
-}
-
-Result PositionControl::setTiltLimit(float tilt) {
-  if (!(tilt > 0.f) || !(tilt <= kPi / 2.f)) {
-    return Result::failure("tilt limit must be in (0, pi/2]");
-  }
-  lim_tilt_ = tilt;
-  return Result::success();
-}
-
-Result PositionControl::setHoverThrust(float hover_thrust) {
-  if (!(hover_thrust > lim_thr_min_) || !(hover_thrust < lim_thr_max_)) {
-    return Result::failure("hover thrust must lie strictly between the thrust limits");
+Result PositionControl::setParams(const PositionControlParams& params) {
+  const Result r = params.validate();
+  if (!r) {
+    return r;
   }
   // Keep the vertical thrust continuous: thr_z = acc_z h / g - h must not change when h does, so the
   // vertical integrator (part of acc_z) takes the difference.
-  const float acc_z = std::isfinite(acc_sp_.z()) ? acc_sp_.z() : 0.f;
-  vel_int_.z() += (hover_thrust - hover_thrust_) / hover_thrust * (kGravity - acc_z);
-  vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
-  hover_thrust_ = hover_thrust;
+  const float h_old = params_.hover_thrust;
+  const float h_new = params.hover_thrust;
+  if (h_new != h_old) {
+    const float acc_z = std::isfinite(acc_sp_.z()) ? acc_sp_.z() : 0.f;
+    vel_int_.z() += (h_new - h_old) / h_new * (kGravity - acc_z);
+    vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
+  }
+  params_ = params;
   return Result::success();
+}
+
+Result PositionControl::setPositionGains(const Vec3& p) {
+  PositionControlParams n = params_;
+  n.pos_p = p;
+  return setParams(n);
+}
+
+Result PositionControl::setVelocityGains(const Vec3& p, const Vec3& i, const Vec3& d) {
+  PositionControlParams n = params_;
+  n.vel_p = p;
+  n.vel_i = i;
+  n.vel_d = d;
+  return setParams(n);
+}
+
+Result PositionControl::setVelocityLimits(float horizontal, float up, float down) {
+  PositionControlParams n = params_;
+  n.vel_max_xy = horizontal;
+  n.vel_max_up = up;
+  n.vel_max_down = down;
+  return setParams(n);
+}
+
+Result PositionControl::setThrustLimits(float min, float max) {
+  PositionControlParams n = params_;
+  n.thr_min = min;
+  n.thr_max = max;
+  return setParams(n);
+}
+
+Result PositionControl::setHorizontalThrustMargin(float margin) {
+  PositionControlParams n = params_;
+  n.thr_xy_margin = margin;
+  return setParams(n);
+}
+
+Result PositionControl::setTiltLimit(float tilt) {
+  PositionControlParams n = params_;
+  n.tilt_max = tilt;
+  return setParams(n);
+}
+
+Result PositionControl::setHoverThrust(float hover_thrust) {
+  PositionControlParams n = params_;
+  n.hover_thrust = hover_thrust;
+  return setParams(n);
 }
 
 void PositionControl::setInputSetpoint(const TrajectorySetpoint& setpoint) {
@@ -189,46 +211,46 @@ bool PositionControl::update(float dt) {
 
 void PositionControl::positionControl() {
   // P on position; a NaN position setpoint gives NaN here and leaves the feed-forward velocity alone.
-  Vec3 vel_sp_position = (pos_sp_ - states_.position).cwiseProduct(gain_pos_p_);
+  Vec3 vel_sp_position = (pos_sp_ - states_.position).cwiseProduct(params_.pos_p);
   addIfNotNan(vel_sp_, vel_sp_position);
   setZeroIfNan(vel_sp_position);
   // The part of the velocity that corrects the position error has priority over the feed-forward.
   const Vec2 xy = control_math::constrainXY(vel_sp_position.head<2>(),
                                             (vel_sp_ - vel_sp_position).head<2>(),
-                                            lim_vel_horizontal_);
+                                            params_.vel_max_xy);
   vel_sp_.x() = xy.x();
   vel_sp_.y() = xy.y();
-  vel_sp_.z() = clampf(vel_sp_.z(), -lim_vel_up_, lim_vel_down_);  // NaN stays NaN
+  vel_sp_.z() = clampf(vel_sp_.z(), -params_.vel_max_up, params_.vel_max_down);  // NaN stays NaN
 }
 
 void PositionControl::velocityControl(float dt) {
   Vec3 vel_error = vel_sp_ - states_.velocity;
-  const Vec3 acc_sp_velocity = vel_error.cwiseProduct(gain_vel_p_) + vel_int_ -
-                               states_.acceleration.cwiseProduct(gain_vel_d_);
+  const Vec3 acc_sp_velocity = vel_error.cwiseProduct(params_.vel_p) + vel_int_ -
+                               states_.acceleration.cwiseProduct(params_.vel_d);
   addIfNotNan(acc_sp_, acc_sp_velocity);
 
   accelerationControl();
 
   // Vertical anti-windup: freeze the integrator while the collective is at a limit and the error
   // pushes further into it.
-  if ((thr_sp_.z() >= -lim_thr_min_ && vel_error.z() >= 0.f) ||
-      (thr_sp_.z() <= -lim_thr_max_ && vel_error.z() <= 0.f)) {
+  if ((thr_sp_.z() >= -params_.thr_min && vel_error.z() >= 0.f) ||
+      (thr_sp_.z() <= -params_.thr_max && vel_error.z() <= 0.f)) {
     vel_error.z() = 0.f;
   }
 
   // Vertical thrust has priority, but a horizontal margin is kept.
   const Vec2 thr_xy = thr_sp_.head<2>();
   const float thr_xy_norm = thr_xy.norm();
-  const float thr_max_sq = lim_thr_max_ * lim_thr_max_;
-  const float xy_reserved = std::fmin(thr_xy_norm, lim_thr_xy_margin_);
+  const float thr_max_sq = params_.thr_max * params_.thr_max;
+  const float xy_reserved = std::fmin(thr_xy_norm, params_.thr_xy_margin);
   const float thr_z_max = std::sqrt(std::fmax(thr_max_sq - xy_reserved * xy_reserved, 0.f));
   thr_sp_.z() = std::fmax(thr_sp_.z(), -thr_z_max);
   const float thr_xy_max_sq = thr_max_sq - thr_sp_.z() * thr_sp_.z();
   float thr_xy_max = thr_xy_max_sq > 0.f ? std::sqrt(thr_xy_max_sq) : 0.f;
   // Cutting the vertical part could lean the vector past the tilt limit (PX4 lets that happen);
   // FullAct keeps the limit on the final vector too, since the strategies take its direction.
-  if (lim_tilt_ < kPi / 2.f - 1e-3f) {
-    thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(lim_tilt_));
+  if (params_.tilt_max < kPi / 2.f - 1e-3f) {
+    thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
   }
   if (thr_xy_norm > thr_xy_max) {
     const Vec2 limited = thr_xy * (thr_xy_max / thr_xy_norm);
@@ -242,16 +264,16 @@ void PositionControl::velocityControl(float dt) {
   if (isFinite(thr_xy_produced_) && thr_xy_produced_.squaredNorm() < thr_produced_xy.squaredNorm()) {
     thr_produced_xy = thr_xy_produced_;  // cut further downstream (lateral limit, allocation)
   }
-  const Vec2 acc_produced_xy = thr_produced_xy * (kGravity / hover_thrust_);
+  const Vec2 acc_produced_xy = thr_produced_xy * (kGravity / params_.hover_thrust);
   const Vec2 acc_sp_xy = acc_sp_.head<2>();
   const Vec2 acc_limited_xy =
       (acc_sp_xy.squaredNorm() > acc_produced_xy.squaredNorm()) ? acc_produced_xy : acc_sp_xy;
-  const float arw_gain = 2.f / gain_vel_p_.x();
+  const float arw_gain = 2.f / params_.vel_p.x();
   vel_error.x() -= arw_gain * (acc_sp_xy.x() - acc_limited_xy.x());
   vel_error.y() -= arw_gain * (acc_sp_xy.y() - acc_limited_xy.y());
 
   setZeroIfNan(vel_error);  // axes without a velocity setpoint do not integrate
-  vel_int_ += vel_error.cwiseProduct(gain_vel_i_) * dt;
+  vel_int_ += vel_error.cwiseProduct(params_.vel_i) * dt;
   vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
 }
 
@@ -263,13 +285,32 @@ void PositionControl::accelerationControl() {
   Vec3 body_z(-acc_sp_.x(), -acc_sp_.y(), std::fmax(-z_specific_force, 0.f));
   const float n = body_z.norm();
   body_z = (n > 1e-6f) ? Vec3(body_z / n) : Vec3(0.f, 0.f, 1.f);
-  control_math::limitTilt(body_z, Vec3(0.f, 0.f, 1.f), lim_tilt_);
+  control_math::limitTilt(body_z, Vec3(0.f, 0.f, 1.f), params_.tilt_max);
   // Hover thrust produces one g; the vertical demand is met along the planned direction, with at
   // least the minimum collective thrust.
-  const float thrust_ned_z = acc_sp_.z() * (hover_thrust_ / kGravity) - hover_thrust_;
+  const float thrust_ned_z = acc_sp_.z() * (params_.hover_thrust / kGravity) - params_.hover_thrust;
   const float cos_ned_body = body_z.z();
-  const float collective = std::fmin(thrust_ned_z / cos_ned_body, -lim_thr_min_);
+  const float collective = std::fmin(thrust_ned_z / cos_ned_body, -params_.thr_min);
   thr_sp_ = body_z * collective;
+}
+
+TrajectorySetpoint failsafeSetpoint(const Vec3& velocity_estimate, float yaw) {
+  TrajectorySetpoint fs;
+  for (int i = 0; i < 3; ++i) {
+    if (std::isfinite(velocity_estimate(i))) {
+      fs.velocity(i) = 0.f;
+    } else {
+      fs.acceleration(i) = 0.f;
+    }
+  }
+  if (fs.velocity.head<2>().hasNaN()) {
+    fs.velocity.x() = kNaN;
+    fs.velocity.y() = kNaN;
+    fs.acceleration.x() = 0.f;
+    fs.acceleration.y() = 0.f;
+  }
+  fs.yaw = yaw;
+  return fs;
 }
 
 }  // namespace fullact

@@ -9,33 +9,49 @@ bool nonNegative(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all
 constexpr float kIntegratorFadeRate = deg2rad(400.f);
 }  // namespace
 
-Result RateControl::setPidGains(const Vec3& p, const Vec3& i, const Vec3& d) {
-  if (!nonNegative(p) || !nonNegative(i) || !nonNegative(d)) {
-    return Result::failure("rate gains must be finite and >= 0");
+Result RateControlParams::validate() const {
+  if (!nonNegative(gain_p) || !nonNegative(gain_i) || !nonNegative(gain_d)) {
+    return Result::failure("MC_*RATE_P/I/D, MC_*RATE_K: rate gains must be finite and >= 0");
   }
-  gain_p_ = p;
-  gain_i_ = i;
-  gain_d_ = d;
+  if (!nonNegative(int_lim)) {
+    return Result::failure("MC_*_INT_LIM: integrator limits must be finite and >= 0");
+  }
+  if (!nonNegative(gain_ff)) {
+    return Result::failure("MC_*RATE_FF: feed-forward gains must be finite and >= 0");
+  }
   return Result::success();
+}
+
+Result RateControl::setParams(const RateControlParams& params) {
+  const Result r = params.validate();
+  if (!r) {
+    return r;
+  }
+  params_ = params;
+  for (int k = 0; k < 3; ++k) {
+    rate_int_(k) = clampf(rate_int_(k), -params_.int_lim(k), params_.int_lim(k));
+  }
+  return Result::success();
+}
+
+Result RateControl::setPidGains(const Vec3& p, const Vec3& i, const Vec3& d) {
+  RateControlParams n = params_;
+  n.gain_p = p;
+  n.gain_i = i;
+  n.gain_d = d;
+  return setParams(n);
 }
 
 Result RateControl::setIntegratorLimit(const Vec3& limit) {
-  if (!nonNegative(limit)) {
-    return Result::failure("integrator limits must be finite and >= 0");
-  }
-  lim_int_ = limit;
-  for (int i = 0; i < 3; ++i) {
-    rate_int_(i) = clampf(rate_int_(i), -lim_int_(i), lim_int_(i));
-  }
-  return Result::success();
+  RateControlParams n = params_;
+  n.int_lim = limit;
+  return setParams(n);
 }
 
 Result RateControl::setFeedForwardGain(const Vec3& ff) {
-  if (!nonNegative(ff)) {
-    return Result::failure("feed-forward gains must be finite and >= 0");
-  }
-  gain_ff_ = ff;
-  return Result::success();
+  RateControlParams n = params_;
+  n.gain_ff = ff;
+  return setParams(n);
 }
 
 Vec3 RateControl::update(const Vec3& rate, const Vec3& rate_sp, const Vec3& angular_accel, float dt,
@@ -45,8 +61,8 @@ Vec3 RateControl::update(const Vec3& rate, const Vec3& rate_sp, const Vec3& angu
   }
   const Vec3 rate_error = rate_sp - rate;
   // D acts on the measurement (no derivative kick on setpoint steps).
-  const Vec3 torque = gain_p_.cwiseProduct(rate_error) + rate_int_ -
-                      gain_d_.cwiseProduct(angular_accel) + gain_ff_.cwiseProduct(rate_sp);
+  const Vec3 torque = params_.gain_p.cwiseProduct(rate_error) + rate_int_ -
+                      params_.gain_d.cwiseProduct(angular_accel) + params_.gain_ff.cwiseProduct(rate_sp);
   if (!landed && dt > 0.f) {
     updateIntegral(rate_error, dt);
   }
@@ -64,9 +80,9 @@ void RateControl::updateIntegral(Vec3 rate_error, float dt) {
     }
     const float r = rate_error(i) / kIntegratorFadeRate;
     const float i_factor = std::fmax(0.f, 1.f - r * r);
-    const float next = rate_int_(i) + i_factor * gain_i_(i) * rate_error(i) * dt;
+    const float next = rate_int_(i) + i_factor * params_.gain_i(i) * rate_error(i) * dt;
     if (std::isfinite(next)) {
-      rate_int_(i) = clampf(next, -lim_int_(i), lim_int_(i));
+      rate_int_(i) = clampf(next, -params_.int_lim(i), params_.int_lim(i));
     }
   }
 }

@@ -1,1 +1,2 @@
-fullact_add_test(test_attitude_control SOURCES test_attitude_control.cpp LABELS control)
+fullact_add_test(test_attitude_control SOURCES test_attitude_control.cpp MODULES attitude_control
+                 LABELS control)

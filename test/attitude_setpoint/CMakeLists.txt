@@ -1,1 +1,1 @@
-fullact_add_test(test_attitude_setpoint SOURCES test_attitude_setpoint.cpp)
+fullact_add_test(test_attitude_setpoint SOURCES test_attitude_setpoint.cpp MODULES attitude_setpoint)

@@ -43,7 +43,10 @@ std::vector<Demand> demands(ControlAllocator& a, bool feasible) {
 
 void runAllocation(benchmark::State& state, const char* file, AllocationMethod m, bool feasible) {
   ControlAllocator a;
-  a.setEffectiveness(test::loadEffectiveness(file));
+  if (!a.setEffectiveness(test::loadEffectiveness(file))) {
+    state.SkipWithError("no valid effectiveness");
+    return;
+  }
   const std::vector<Demand> set = demands(a, feasible);
   a.setMethod(m);
   size_t k = 0;
@@ -62,7 +65,10 @@ void runAllocation(benchmark::State& state, const char* file, AllocationMethod m
 // passes; the counters give the distribution of those medians over the 1024 demands (ns).
 void allocationLatency(benchmark::State& state, const char* file) {
   ControlAllocator a;
-  a.setEffectiveness(test::loadEffectiveness(file));
+  if (!a.setEffectiveness(test::loadEffectiveness(file))) {
+    state.SkipWithError("no valid effectiveness");
+    return;
+  }
   const std::vector<Demand> set = demands(a, false);
   std::vector<std::vector<float>> times(set.size());
   size_t k = 0;

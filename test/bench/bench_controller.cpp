@@ -29,10 +29,13 @@ bool benchParams(benchmark::State& st, ParameterStore& params, float pos_hz, flo
     st.SkipWithError("cannot load paper_hexa.params");
     return false;
   }
-  params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz);
-  params.setFloat(ParamId::FA_ATT_LOOP_HZ, att_hz);
-  params.setFloat(ParamId::FA_RATE_LOOP_HZ, rate_hz);
-  params.setInt(ParamId::FA_ATT_MODE, att_mode);
+  if (!params.setFloat(ParamId::FA_POS_LOOP_HZ, pos_hz) ||
+      !params.setFloat(ParamId::FA_ATT_LOOP_HZ, att_hz) ||
+      !params.setFloat(ParamId::FA_RATE_LOOP_HZ, rate_hz) ||
+      !params.setInt(ParamId::FA_ATT_MODE, att_mode)) {
+    st.SkipWithError("loop rates or strategy refused");
+    return false;
+  }
   return true;
 }
 
@@ -67,7 +70,10 @@ void flightStep(benchmark::State& st, float pos_hz, float att_hz, float rate_hz,
   }
   uint64_t t = 1000;
   fc.update(t, wobble(0));
-  fc.takeoff();
+  if (!fc.takeoff()) {
+    st.SkipWithError("takeoff refused");
+    return;
+  }
   TrajectorySetpoint sp;
   sp.position = Vec3(1.f, -1.f, -2.5f);
   sp.yaw = 0.3f;
@@ -120,7 +126,10 @@ void replay(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uin
     }
   };
   fly(0.2);
-  fc.takeoff();
+  if (!fc.takeoff()) {
+    st.SkipWithError("takeoff refused");
+    return;
+  }
   fly(8.0);
   TrajectorySetpoint sp;
   sp.position = Vec3(2.f, 1.f, -3.f);
@@ -189,7 +198,10 @@ BENCHMARK(BM_PositionControl);
 void BM_AttitudeControl(benchmark::State& st) {
   const auto& states = wobbleStates();
   AttitudeControl ac;
-  ac.setAttitudeSetpoint(quatFromEuler(0.1f, -0.2f, 1.f), 0.1f);
+  if (!ac.setAttitudeSetpoint(quatFromEuler(0.1f, -0.2f, 1.f), 0.1f)) {
+    st.SkipWithError("attitude setpoint refused");
+    return;
+  }
   size_t k = 0;
   for (auto _ : st) {
     benchmark::DoNotOptimize(ac.update(states[k++ & 1023].attitude));

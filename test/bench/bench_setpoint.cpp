@@ -47,7 +47,7 @@ const Inputs& inputs() {
 // airframe file, as the flight controller uses it with FA_LAT_MAX < 0.
 LateralThrustLimit makeLimit(bool table) {
   LateralThrustLimit l;
-  l.setConstant(0.15f);
+  (void)l.setConstant(0.15f);  // (a valid constant)
   if (table) {
     ParameterStore store;
     AirframeGeometry geometry;
@@ -76,8 +76,10 @@ void BM_Setpoint(benchmark::State& state) {
   tp.strategy = thr_mode;
   AttitudeSetpointGenerator att;
   ThrustSetpointGenerator thr;
-  att.setParams(ap);
-  thr.setParams(tp);
+  if (!att.setParams(ap) || !thr.setParams(tp)) {
+    state.SkipWithError("strategy parameters refused");
+    return;
+  }
   att.setLateralLimit(&limit);
   thr.setLateralLimit(&limit);
   const Inputs& in = inputs();

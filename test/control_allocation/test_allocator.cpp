@@ -150,7 +150,7 @@ TEST(ControlAllocator, FirstLevelIsAScaledDemandOnEveryPriority) {
   for (const char* file : {"paper_hexa.params", "hexa_x_tilt.params", "omni_octo.params"}) {
     for (int prio = 0; prio < 4; ++prio) {
       ControlAllocator a = makeAllocator(file);
-      ASSERT_TRUE(a.setPriority(prio));
+      ASSERT_TRUE(a.setParams({a.method(), static_cast<AllocationPriority>(prio)}));
       const int axes = a.levelOf(kYaw) == 0 ? 3 : 2;
       int scaled = 0;
       for (int k = 0; k < 2000; ++k) {
@@ -231,12 +231,17 @@ TEST(ControlAllocator, BadInput) {
   EXPECT_FALSE(a.setEffectiveness(Effectiveness{}));
 
   a = makeAllocator("paper_hexa.params");
-  EXPECT_FALSE(a.setMethod(3));
-  EXPECT_FALSE(a.setMethod(-1));
+  auto params = [](int method, int prio) {
+    return ControlAllocatorParams{static_cast<AllocationMethod>(method),
+                                  static_cast<AllocationPriority>(prio)};
+  };
+  EXPECT_FALSE(a.setParams(params(3, 0)));
+  EXPECT_FALSE(a.setParams(params(-1, 0)));
   EXPECT_EQ(a.method(), AllocationMethod::Prioritized);
-  EXPECT_TRUE(a.setMethod(1));
+  EXPECT_TRUE(a.setParams(params(1, 0)));
   EXPECT_EQ(a.method(), AllocationMethod::SequentialDesaturation);
-  EXPECT_FALSE(a.setPriority(4));
+  EXPECT_FALSE(a.setParams(params(1, 4)));
+  EXPECT_EQ(a.method(), AllocationMethod::SequentialDesaturation);  // refused as a whole
   EXPECT_EQ(a.priority(), AllocationPriority::RollPitchYawThrustLateral);
 
   // NaN components are "no demand" on that axis.

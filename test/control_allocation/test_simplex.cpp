@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "fullact/control_allocation/LexicographicSimplex.hpp"
+#include "control_allocation/LexicographicSimplexImpl.hpp"
 
 using namespace fullact;
 

@@ -231,21 +231,29 @@ TEST(FlightController, RefusedParameterKeepsOldValue) {
   ASSERT_TRUE(s.takeoff());
   s.run(5.0);
   // Each value is within its own bounds, but together the hover thrust lies below the minimum: the
-  // minimum (consistent with the hover thrust in force) is taken, the new hover thrust refused.
+  // set is refused as a whole (every module keeps the values in force, none flies a mix), with the
+  // parameter named; a gain changed in the same push waits too.
+  const float thr_min = s.fc.positionControl().thrustMin();
   ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_MIN, 0.45f).ok);
   ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_HOVER, 0.4f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MC_ROLL_P, 5.f).ok);
+  EXPECT_FALSE(FlightController::checkParameters(s.params));
   s.run(0.01);
   EXPECT_TRUE(s.fc.output().flags & kFcParamRejected);
-  EXPECT_NE(std::string(s.fc.output().param_message).find("hover"), std::string::npos);
+  EXPECT_NE(std::string(s.fc.output().param_message).find("MPC_THR_HOVER"), std::string::npos);
   EXPECT_FLOAT_EQ(s.fc.positionControl().hoverThrust(), 0.5316f);
-  EXPECT_FLOAT_EQ(s.fc.positionControl().thrustMin(), 0.45f);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().thrustMin(), thr_min);
+  EXPECT_FLOAT_EQ(s.fc.config().attitude.gain.x(), 6.5f);
   s.run(3.0);
   EXPECT_LT(s.error(Vec3(0.f, 0.f, -2.5f)).norm(), 0.05);
   // A consistent set is accepted and clears the flag.
   ASSERT_TRUE(s.params.setFloat(ParamId::MPC_THR_MIN, 0.1f).ok);
+  EXPECT_TRUE(FlightController::checkParameters(s.params));
   s.run(0.01);
   EXPECT_FALSE(s.fc.output().flags & kFcParamRejected);
   EXPECT_FLOAT_EQ(s.fc.positionControl().hoverThrust(), 0.4f);
+  EXPECT_FLOAT_EQ(s.fc.positionControl().thrustMin(), 0.1f);
+  EXPECT_FLOAT_EQ(s.fc.config().attitude.gain.x(), 5.f);
 }
 
 TEST(FlightController, GainChangeTakesEffectAtNextUpdate) {

@@ -1,1 +1,1 @@
-fullact_add_test(test_lateral_limit SOURCES test_lateral_limit.cpp)
+fullact_add_test(test_lateral_limit SOURCES test_lateral_limit.cpp MODULES lateral_limit)

@@ -18,7 +18,7 @@ Result load(ParameterStore& p, const std::string& s, ParamLoadError* e,
 
 std::string write(const ParameterStore& p, const ParamWriteOptions& o = ParamWriteOptions{}) {
   size_t needed = 0;
-  writeParamsText(p, nullptr, 0, &needed, o);
+  (void)writeParamsText(p, nullptr, 0, &needed, o);  // sizing: refused by design
   std::vector<char> buf(needed + 1);
   EXPECT_TRUE(writeParamsText(p, buf.data(), buf.size(), &needed, o).ok);
   return std::string(buf.data(), needed);

@@ -1,2 +1,3 @@
 # tests of the position_control module
-fullact_add_test(test_position_control SOURCES test_position_control.cpp LABELS control)
+fullact_add_test(test_position_control SOURCES test_position_control.cpp MODULES position_control
+                 LABELS control)

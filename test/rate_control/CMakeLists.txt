@@ -1,1 +1,1 @@
-fullact_add_test(test_rate_control SOURCES test_rate_control.cpp LABELS control)
+fullact_add_test(test_rate_control SOURCES test_rate_control.cpp MODULES rate_control LABELS control)

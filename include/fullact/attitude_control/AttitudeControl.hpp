@@ -5,15 +5,28 @@
 #pragma once
 
 #include "fullact/common/math.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
 
+struct AttitudeControlParams {
+  Vec3 gain{6.5f, 6.5f, 2.8f};  // MC_ROLL_P, MC_PITCH_P, MC_YAW_P [1/s], >= 0
+  float yaw_weight{0.4f};       // MC_YAW_WEIGHT, [0, 1]
+  Vec3 rate_max{deg2rad(220.f), deg2rad(220.f), deg2rad(200.f)};  // MC_*RATE_MAX [rad/s], > 0
+
+  Result validate() const;
+};
+
+void readParams(const ParameterStore& store, AttitudeControlParams& out);
+
 class AttitudeControl {
  public:
-  // p: roll, pitch, yaw gains [1/s] (>= 0); yaw_weight in [0, 1]. As PX4, the yaw gain is divided by
-  // the weight internally so that a pure yaw error is still corrected with gain p.z.
-  Result setProportionalGain(const Vec3& p, float yaw_weight);
-  Result setRateLimit(const Vec3& rate_limit);  // [rad/s] per body axis, > 0
+  // As PX4, the yaw gain is divided by the weight internally so that a pure yaw error is still
+  // corrected with gain p.z. Refused values keep the previous ones.
+  Result setParams(const AttitudeControlParams& params);
+  const AttitudeControlParams& params() const { return params_; }
+  Result setProportionalGain(const Vec3& p, float yaw_weight);  // setParams, other values kept
+  Result setRateLimit(const Vec3& rate_limit);
 
   // qd: desired attitude (normalized internally; a non-finite or zero one is refused and the previous
   // setpoint kept). yawspeed: feed-forward yaw rate about NED down [rad/s] (NaN = 0).
@@ -23,14 +36,15 @@ class AttitudeControl {
   Vec3 update(const Quat& q) const;
 
   const Quat& attitudeSetpoint() const { return attitude_setpoint_q_; }
-  float yawWeight() const { return yaw_w_; }
+  float yawWeight() const { return params_.yaw_weight; }
 
  private:
-  Vec3 proportional_gain_{6.5f, 6.5f, 2.8f / 0.4f};
-  Vec3 rate_limit_{deg2rad(220.f), deg2rad(220.f), deg2rad(200.f)};
-  float yaw_w_{0.4f};
+  AttitudeControlParams params_{};
+  Vec3 proportional_gain_{6.5f, 6.5f, 2.8f / 0.4f};  // params_.gain, yaw divided by the weight
   Quat attitude_setpoint_q_{Quat::Identity()};
   float yawspeed_setpoint_{0.f};
 };
+
+Result configure(AttitudeControl& module, const ParameterStore& store);
 
 }  // namespace fullact

@@ -9,6 +9,7 @@
 
 #include "fullact/common/math.hpp"
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
 
@@ -34,6 +35,9 @@ struct AttitudeSetpointParams {
 
   Result validate() const;
 };
+
+// Reads this struct's values from the store (FA_* values), without validation.
+void readParams(const ParameterStore& store, AttitudeSetpointParams& out);
 
 struct AttitudeSetpointInput {
   Vec3 thrust_ned{0.f, 0.f, 0.f};  // F_des^I, normalized, gravity compensated
@@ -123,5 +127,8 @@ class AttitudeSetpointGenerator {
 // points toward `yaw` as far as the tilt allows (paper: i_S = y_C x k_S, j_S = k_S x i_S). Zero
 // vector: level. Inverted: nose kept to the front. z axis in the XY plane: x axis set to down.
 Quat attitudeFromBodyZ(Vec3 body_z, float yaw);
+
+// readParams, then setParams (refused: the previous parameters stay in force).
+Result configure(AttitudeSetpointGenerator& module, const ParameterStore& store);
 
 }  // namespace fullact

@@ -1,11 +1,14 @@
 // Shared types and small maths helpers for the FullAct modules.
-// Conventions (DESIGN.md section 2): NED inertial frame, FRD body frame, Hamilton quaternions
-// (w, x, y, z) rotating body vectors into NED. Library code is float and heap-free.
+// Conventions (docs/design.md, "Conventions"): NED inertial frame, FRD body frame, Hamilton
+// quaternions (w, x, y, z) rotating body vectors into NED. Library code is float and heap-free.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+
+#include "fullact/common/Result.hpp"
 
 namespace fullact {
 
@@ -20,15 +23,8 @@ constexpr float kGravity = 9.80665f;  // m/s^2, standard gravity as PX4 CONSTANT
 constexpr float deg2rad(float deg) { return deg * (kPi / 180.f); }
 constexpr float rad2deg(float rad) { return rad * (180.f / kPi); }
 
-// Outcome of a call that can be refused (bad parameter, bad geometry, ...). The message is a static
-// string, so returning it needs no allocation.
-struct Result {
-  bool ok{true};
-  const char* message{""};
-  static constexpr Result success() { return {true, ""}; }
-  static constexpr Result failure(const char* why) { return {false, why}; }
-  explicit constexpr operator bool() const { return ok; }
-};
+// PX4's "not controlled" marker in setpoints, and the value of an unknown estimate.
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 inline bool isFinite(float v) { return std::isfinite(v); }
 template <typename Derived>

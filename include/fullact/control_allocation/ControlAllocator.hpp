@@ -20,7 +20,8 @@
 #include <cstdint>
 
 #include "fullact/control_allocation/Effectiveness.hpp"
-#include "fullact/control_allocation/LexicographicSimplex.hpp"
+#include "fullact/control_allocation/detail/LexicographicSimplex.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
 
@@ -38,6 +39,23 @@ enum class AllocationPriority : int32_t {
   TorqueThrust = 3,               // torque > 3-D thrust
 };
 
+struct ControlAllocatorParams {
+  AllocationMethod method{AllocationMethod::Prioritized};                     // CA_METHOD
+  AllocationPriority priority{AllocationPriority::RollPitchYawThrustLateral};  // CA_PRIO
+
+  Result validate() const;
+};
+
+void readParams(const ParameterStore& store, ControlAllocatorParams& out);
+
+// How the last allocation ended. Anything but Ok is also a status flag of the flight controller.
+enum class AllocationStatus : uint8_t {
+  Ok = 0,              // as the method defines it (for Prioritized: the LP's exact optimum)
+  IterationLimit = 1,  // the LP stopped at kMaxPivots: the best commands found so far (in bounds)
+  SolverFailed = 2,    // the LP refused its input: clipped pseudo-inverse used instead
+};
+const char* toString(AllocationStatus s);
+
 // Wrench axes in PX4 row order.
 enum WrenchAxis : int { kRoll = 0, kPitch = 1, kYaw = 2, kThrustX = 3, kThrustY = 4, kThrustZ = 5 };
 
@@ -54,6 +72,7 @@ struct AllocationOutput {
   std::array<bool, 6> saturation_negative{};
   bool saturated{false};  // some axis not achieved
   int iterations{0};      // simplex pivots used (prioritized method)
+  AllocationStatus status{AllocationStatus::Ok};
 };
 
 class ControlAllocator {
@@ -65,12 +84,13 @@ class ControlAllocator {
   Result setEffectiveness(const Effectiveness& effectiveness);
   const Effectiveness& effectiveness() const { return eff_; }
 
+  Result setParams(const ControlAllocatorParams& params);  // refused: previous ones kept
+  ControlAllocatorParams params() const { return {method_, priority_}; }
+
   void setMethod(AllocationMethod method) { method_ = method; }
-  Result setMethod(int32_t ca_method);  // CA_METHOD value
   AllocationMethod method() const { return method_; }
 
   void setPriority(AllocationPriority priority);
-  Result setPriority(int32_t ca_prio);  // CA_PRIO value
   AllocationPriority priority() const { return priority_; }
   // Priority level (0 = kept best) of a wrench axis under the current priority, and the level count.
   int levelOf(int axis) const;
@@ -84,7 +104,7 @@ class ControlAllocator {
   using Rotors = Effectiveness::RotorVector;
   Rotors allocatePseudoInverseClip(const Wrench& d) const;
   Rotors allocateSequentialDesaturation(const Wrench& d) const;
-  Rotors allocatePrioritized(const Wrench& d, int& iterations);
+  Rotors allocatePrioritized(const Wrench& d, int& iterations, AllocationStatus& status);
   bool inBounds(const Rotors& u, float tol) const;
   void configureLp();  // the parts of the LP that only change with geometry and priority
 
@@ -96,5 +116,11 @@ class ControlAllocator {
   // level (see allocatePrioritized).
   LexicographicSimplex<float, 6, kMaxRotors + kMaxLevels, 2 * kMaxLevels> lp_{};
 };
+
+// Reads CA_ROTOR_COUNT, CA_ROTORn_* and CA_R_REV from the store (see geometryFromParameters).
+Result readGeometry(const ParameterStore& store, AirframeGeometry& out);
+
+// CA_METHOD and CA_PRIO into the allocator (the geometry goes in through setEffectiveness).
+Result configure(ControlAllocator& module, const ParameterStore& store);
 
 }  // namespace fullact

@@ -1,4 +1,4 @@
-// The FullAct control cascade in one object, with PX4's multi-rate structure:
+// The FullAct control cascade, wired as PX4 wires its modules, with PX4's multi-rate structure:
 //
 //   position loop (FA_POS_LOOP_HZ, ~50 Hz)   PositionControl -> F_des^I
 //   attitude loop (FA_ATT_LOOP_HZ, 250 Hz)   AttitudeSetpointGenerator -> q_sp,
@@ -6,16 +6,14 @@
 //                                            freshest attitude) -> F_sp^B, AttitudeControl -> rate_sp
 //   rate loop     (FA_RATE_LOOP_HZ, 1 kHz)   RateControl -> torque_sp, ControlAllocator -> u
 //
-// The board calls update() at the rate-loop rate with a time stamp; each loop runs when its period
-// has elapsed (phase-locked, so the average rate is exact). Parameters flow in at one place: when the
-// store's generation changed, update() pushes every value into the modules' setters; a refused value
-// keeps the previous one and raises kFcParamRejected. So FA_ATT_MODE, FA_THR_MODE and every gain can
-// change in flight (the generators make strategy switches bumpless).
+// The board calls update() at the rate-loop rate with a time stamp; each loop runs when its
+// LoopTimer says so. Parameters flow in at one place: when the store's generation changed, update()
+// reads every module's parameters (FlightControllerConfig), validates them as a whole and applies
+// them; a refused set keeps every previous value and raises kFcParamRejected. So FA_ATT_MODE,
+// FA_THR_MODE and every gain can change in flight (the generators make strategy switches bumpless).
 //
-// Flight states: Disarmed (rotors at zero) -> arm() -> Armed (idle on the ground) -> takeoff() ->
-// Takeoff (climb to MIS_TAKEOFF_ALT above the arming point, velocity ramped over MPC_TKO_RAMP_T) ->
-// Flying (follows setSetpoint()) -> land() -> Landing (descend at MPC_LAND_SPEED; disarms after
-// COM_DISARM_LAND s on the ground).
+// The flight states and the setpoint each one flies are the Commander's; arm(), takeoff() ... pass
+// through to it, and the controller resets what must start afresh.
 //
 // Firmware code: fixed-size storage, no heap in update(). init() reads the airframe geometry and
 // computes the lateral thrust limit table (a few thousand small LPs): call it before flight.
@@ -26,8 +24,13 @@
 
 #include "fullact/attitude_control/AttitudeControl.hpp"
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
+#include "fullact/commander/Commander.hpp"
+#include "fullact/common/topics.hpp"
+#include "fullact/control_allocation/ActuatorEffectivenessRotors.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
-#include "fullact/control_allocation/Effectiveness.hpp"
+#include "fullact/derivative_estimator/DerivativeEstimator.hpp"
+#include "fullact/flight_controller/FlightControllerConfig.hpp"
+#include "fullact/flight_controller/LoopTimer.hpp"
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact/position_control/PositionControl.hpp"
@@ -36,25 +39,15 @@
 
 namespace fullact {
 
-// Estimated vehicle state, NED / FRD, float.
-struct VehicleState {
-  Vec3 position{0.f, 0.f, 0.f};      // [m] NED
-  Vec3 velocity{0.f, 0.f, 0.f};      // [m/s] NED
-  Quat attitude{Quat::Identity()};   // body -> NED
-  Vec3 body_rates{0.f, 0.f, 0.f};    // [rad/s] FRD
-};
-
-enum class FlightState : uint8_t { Disarmed = 0, Armed = 1, Takeoff = 2, Flying = 3, Landing = 4 };
-const char* toString(FlightState s);
-
 // Status bits of FlightControllerOutput::flags.
 enum FlightControllerFlags : uint32_t {
   kFcNotInitialized = 1u << 0,    // init() not called or failed: rotors at zero
   kFcUnderactuated = 1u << 1,     // allocation rank < 6: attitude strategy forced to full-tilt
-  kFcParamRejected = 1u << 2,     // the last parameter push refused a value (see param_message)
+  kFcParamRejected = 1u << 2,     // the last parameter push was refused (see param_message)
   kFcSetpointInvalid = 1u << 3,   // setpoint refused by PositionControl: failsafe hold in use
   kFcStateInvalid = 1u << 4,      // non-finite attitude or rates: previous commands held
   kFcGeometryPending = 1u << 5,   // CA_* changed while armed: applied at the next disarm
+  kFcAllocationDegraded = 1u << 6,  // the allocation did not reach its optimum (allocation_status)
   kFcRanPosition = 1u << 8,       // the position loop ran in this update
   kFcRanAttitude = 1u << 9,       // the attitude loop ran in this update
   kFcRanRate = 1u << 10,          // the rate loop ran in this update
@@ -65,7 +58,7 @@ struct FlightControllerOutput {
   int count{0};
   FlightState state{FlightState::Disarmed};
   uint32_t flags{kFcNotInitialized};
-  const char* param_message{""};  // why the last refused parameter was refused
+  const char* param_message{""};  // why the last refused parameter push was refused
 
   Vec3 thrust_ned{0.f, 0.f, 0.f};       // F_des^I from PositionControl
   Vec3 velocity_sp{0.f, 0.f, 0.f};      // after PositionControl's limits (NaN: not controlled)
@@ -79,6 +72,7 @@ struct FlightControllerOutput {
   Vec3 thrust_achieved{0.f, 0.f, 0.f};  // normalized, body FRD
   std::array<bool, 6> saturation_positive{};  // allocation, PX4 row order
   std::array<bool, 6> saturation_negative{};
+  AllocationStatus allocation_status{AllocationStatus::Ok};
 };
 
 class FlightController {
@@ -87,9 +81,14 @@ class FlightController {
   explicit FlightController(const ParameterStore& params);
 
   // Reads the geometry (CA_*), builds effectiveness, allocation and lateral limit, pushes every
-  // parameter. Refused (e.g. no rotors configured) leaves the controller uninitialized.
+  // parameter. Refused (no rotors configured, or a parameter set the modules refuse) leaves the
+  // controller uninitialized.
   Result init();
   bool initialized() const { return initialized_; }
+
+  // Whether every module would accept the parameters of `store` (the same checks as a push in
+  // update()), without changing anything: lets a board refuse a change before making it.
+  static Result checkParameters(const ParameterStore& store);
 
   Result arm();     // Disarmed -> Armed; needs init()
   void disarm();    // any -> Disarmed: rotors at zero, integrators and generators reset
@@ -101,77 +100,53 @@ class FlightController {
 
   // The setpoint flown in the Flying state (PX4 trajectory_setpoint; NaN = not controlled). Before
   // the first one, Flying holds the takeoff position.
-  void setSetpoint(const TrajectorySetpoint& setpoint);
+  void setSetpoint(const TrajectorySetpoint& setpoint) { commander_.setSetpoint(setpoint); }
 
   // One call per rate-loop period. time_us must increase.
   const FlightControllerOutput& update(uint64_t time_us, const VehicleState& state);
 
   const FlightControllerOutput& output() const { return out_; }
-  FlightState state() const { return flight_state_; }
-  const Effectiveness& effectiveness() const { return effectiveness_; }
+  FlightState state() const { return commander_.state(); }
+  const Effectiveness& effectiveness() const { return airframe_.effectiveness(); }
   const LateralThrustLimit& lateralLimit() const { return *active_limit_; }
   const PositionControl& positionControl() const { return position_control_; }
+  const FlightControllerConfig& config() const { return config_; }  // the parameters in force
 
  private:
-  struct Loop {
-    uint32_t period_us{0};
-    uint64_t next_us{0};
-    uint64_t last_us{0};
-    bool started{false};
-    // True when due at `now`; returns the elapsed time [s] since the last run in *dt.
-    bool due(uint64_t now, uint32_t tolerance_us, float* dt);
-  };
-
-  void applyParameters();
+  Result applyParameters();
   Result applyGeometry();
   void runPosition(float dt, const VehicleState& state);
   void runAttitude(float dt, const VehicleState& state);
   void runRate(float dt, const VehicleState& state);
   void idleOutput(bool rotors_off);
   void resetControllers();
-  TrajectorySetpoint activeSetpoint(const VehicleState& state, float yaw_now, float dt);
-  void noteRefusal(const Result& r);
-  void detectLanding(float dt, const VehicleState& state);
 
   const ParameterStore& params_;
+  FlightControllerConfig config_{};
   uint32_t seen_generation_{0};
   bool params_seen_{false};
   bool initialized_{false};
   bool geometry_pending_{false};
-  uint32_t geometry_generation_{0};
 
   PositionControl position_control_{};
   AttitudeSetpointGenerator attitude_generator_{};
   ThrustSetpointGenerator thrust_generator_{};
   AttitudeControl attitude_control_{};
   RateControl rate_control_{};
-  Effectiveness effectiveness_{};
+  ActuatorEffectivenessRotors airframe_{};
   ControlAllocator allocator_{};
-  LateralThrustLimit geometry_limit_{};
   LateralThrustLimit constant_limit_{};
   const LateralThrustLimit* active_limit_{&constant_limit_};
+  Commander commander_{};
+  DerivativeEstimator acceleration_{};          // of the velocity, for the position D term
+  DerivativeEstimator angular_acceleration_{};  // of the body rates, for the rate D term
 
-  Loop pos_loop_{};
-  Loop att_loop_{};
-  Loop rate_loop_{};
+  LoopTimer pos_loop_{};
+  LoopTimer att_loop_{};
+  LoopTimer rate_loop_{};
+  uint32_t rate_tolerance_us_{500};
 
-  FlightState flight_state_{FlightState::Disarmed};
-  TrajectorySetpoint user_setpoint_{};
-  bool have_user_setpoint_{false};
-  Vec3 hold_position_{0.f, 0.f, 0.f};  // takeoff target / hold point
-  float hold_yaw_{0.f};
-  float takeoff_time_{0.f};  // [s] since takeoff()
-  float landed_time_{0.f};   // [s] the landing detector has seen the vehicle on the ground
   bool failsafe_active_{false};
-
-  // Derivative estimates (PX4 filters them the same way: MPC_VELD_LP, IMU_DGYRO_CUTOFF).
-  Vec3 prev_velocity_{0.f, 0.f, 0.f};
-  Vec3 accel_filtered_{0.f, 0.f, 0.f};
-  Vec3 prev_rates_{0.f, 0.f, 0.f};
-  Vec3 ang_accel_filtered_{0.f, 0.f, 0.f};
-  bool have_prev_{false};
-  float veld_cutoff_hz_{5.f};
-  float dgyro_cutoff_hz_{30.f};
 
   // Values between the loops.
   Vec3 thrust_ned_{0.f, 0.f, 0.f};
@@ -180,16 +155,6 @@ class FlightController {
   Quat pose_sp_{Quat::Identity()};
   Vec3 thrust_body_sp_{0.f, 0.f, 0.f};
   Vec3 rate_sp_{0.f, 0.f, 0.f};
-  bool attitude_ready_{false};
-
-  // Parameter values the loops read directly.
-  float takeoff_speed_{1.5f};
-  float takeoff_vel_start_{0.f};  // [m/s] downward, start of the takeoff ramp
-  float takeoff_ramp_s_{3.f};
-  float takeoff_alt_{2.5f};
-  float land_speed_{0.7f};
-  float disarm_land_s_{2.f};
-  uint32_t rate_tolerance_us_{500};
 
   FlightControllerOutput out_{};
 };

@@ -19,7 +19,7 @@ class LateralThrustLimit {
   static constexpr int kNormalLevels = 21;    // normal thrust 0 .. kNormalMax
   static constexpr float kNormalMax = 1.f;
 
-  LateralThrustLimit() { setConstant(0.f); }
+  LateralThrustLimit() { (void)setConstant(0.f); }  // (0 is always accepted)
 
   // The paper's constant limit, the same in every direction and at every normal thrust.
   Result setConstant(float lat_max);

@@ -1,16 +1,14 @@
 // Every parameter definition file, in one place. Included (several times, with different definitions
 // of FULLACT_PARAM) by Parameters.hpp to build the id enum, the metadata table and the checks.
-// Files owned by other modules are included only if present, so the table builds while they are
-// being written. No include guard on purpose.
-#if __has_include("fullact/parameters/defs/fa.def")
+// No include guard on purpose. A missing file is a build error, never a silently smaller table.
 #include "fullact/parameters/defs/fa.def"
-#endif
 #include "fullact/parameters/defs/mpc.def"
 #include "fullact/parameters/defs/mc.def"
 #include "fullact/parameters/defs/loop.def"
-#if __has_include("fullact/parameters/defs/ca.def")
 #include "fullact/parameters/defs/ca.def"
-#endif
-#if __has_include("fullact/parameters/defs/sih.def")
-#include "fullact/parameters/defs/sih.def"
+// A board's own parameters (the SITL board's plant model, SIH_*), as PX4 builds one table per board:
+// the build sets FULLACT_BOARD_PARAM_DEFS to the board's .def file (a quoted name on the include path
+// of the parameters target, public, so every user of the table sees the same ids).
+#if defined(FULLACT_BOARD_PARAM_DEFS)
+#include FULLACT_BOARD_PARAM_DEFS
 #endif

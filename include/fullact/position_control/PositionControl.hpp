@@ -9,27 +9,11 @@
 // attitude and thrust setpoint generators.
 #pragma once
 
-#include <cmath>
-#include <limits>
-
 #include "fullact/common/math.hpp"
+#include "fullact/common/topics.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
-
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-// PX4's trajectory_setpoint: every component NaN = not controlled. `attitude` is FullAct's 6-D
-// extension for the full-pose strategy (NaN quaternion = not given); PositionControl ignores it.
-struct TrajectorySetpoint {
-  Vec3 position{kNaN, kNaN, kNaN};      // [m] NED
-  Vec3 velocity{kNaN, kNaN, kNaN};      // [m/s] NED, feed-forward when position is also given
-  Vec3 acceleration{kNaN, kNaN, kNaN};  // [m/s^2] NED, feed-forward
-  float yaw{kNaN};                      // [rad]
-  float yawspeed{kNaN};                 // [rad/s]
-  Quat attitude{kNaN, kNaN, kNaN, kNaN};  // body -> NED, full-pose only
-
-  bool hasAttitude() const { return isFinite(attitude) && attitude.norm() > 0.5f; }
-};
 
 struct PositionControlStates {
   Vec3 position{0.f, 0.f, 0.f};      // [m] NED
@@ -38,19 +22,43 @@ struct PositionControlStates {
   float yaw{0.f};                    // [rad]
 };
 
+// Gains and limits (PX4 defaults), all validated together: the thrust limits and the hover thrust
+// constrain each other, so they can only be checked as a set.
+struct PositionControlParams {
+  Vec3 pos_p{0.95f, 0.95f, 1.f};   // MPC_XY_P, MPC_Z_P [1/s], >= 0
+  Vec3 vel_p{1.8f, 1.8f, 4.f};     // MPC_XY_VEL_P_ACC, MPC_Z_VEL_P_ACC, >= 0, horizontal > 0
+  Vec3 vel_i{0.4f, 0.4f, 2.f};     // MPC_XY_VEL_I_ACC, MPC_Z_VEL_I_ACC, >= 0
+  Vec3 vel_d{0.2f, 0.2f, 0.f};     // MPC_XY_VEL_D_ACC, MPC_Z_VEL_D_ACC, >= 0
+  float vel_max_xy{12.f};          // MPC_XY_VEL_MAX [m/s], > 0
+  float vel_max_up{3.f};           // MPC_Z_VEL_MAX_UP [m/s], > 0
+  float vel_max_down{1.5f};        // MPC_Z_VEL_MAX_DN [m/s], > 0
+  float thr_min{0.12f};            // MPC_THR_MIN, normalized: 0 <= min < hover < max <= 1
+  float thr_max{1.f};              // MPC_THR_MAX
+  float hover_thrust{0.5f};        // MPC_THR_HOVER
+  float thr_xy_margin{0.3f};       // MPC_THR_XY_MARG, [0, 1)
+  float tilt_max{deg2rad(45.f)};   // MPC_TILTMAX_AIR [rad], (0, pi/2]
+
+  Result validate() const;
+};
+
+// Reads the MPC_* values above from the store (no validation), and configure = read + setParams.
+void readParams(const ParameterStore& store, PositionControlParams& out);
+
 class PositionControl {
  public:
-  // Every setter refuses non-finite or out-of-range values and keeps the previous ones.
-  Result setPositionGains(const Vec3& p);  // [1/s], >= 0
-  Result setVelocityGains(const Vec3& p, const Vec3& i, const Vec3& d);  // >= 0, p.x > 0
-  // [m/s] horizontal norm, upward and downward speed, all > 0.
+  // Refused (see PositionControlParams::validate) leaves every previous value in force. A new hover
+  // thrust takes effect without a thrust step: the vertical integrator absorbs the change (PX4
+  // updateHoverThrust behaviour).
+  Result setParams(const PositionControlParams& params);
+  const PositionControlParams& params() const { return params_; }
+
+  // Single-group setters, each a setParams with the other values kept.
+  Result setPositionGains(const Vec3& p);
+  Result setVelocityGains(const Vec3& p, const Vec3& i, const Vec3& d);
   Result setVelocityLimits(float horizontal, float up, float down);
-  // Normalized collective thrust: 0 <= min < max <= 1.
   Result setThrustLimits(float min, float max);
-  Result setHorizontalThrustMargin(float margin);  // [0, 1)
-  Result setTiltLimit(float tilt);  // [rad], (0, pi/2]
-  // Hover thrust in (0, 1]. Takes effect without a thrust step: the vertical integrator absorbs the
-  // change (PX4 updateHoverThrust behaviour).
+  Result setHorizontalThrustMargin(float margin);
+  Result setTiltLimit(float tilt);
   Result setHoverThrust(float hover_thrust);
 
   void setState(const PositionControlStates& states) { states_ = states; }
@@ -84,30 +92,17 @@ class PositionControl {
   const Vec3& integral() const { return vel_int_; }
   float yawSetpoint() const { return yaw_sp_; }
   float yawspeedSetpoint() const { return yawspeed_sp_; }
-  float hoverThrust() const { return hover_thrust_; }
-  float tiltLimit() const { return lim_tilt_; }
-  float thrustMin() const { return lim_thr_min_; }
-  float thrustMax() const { return lim_thr_max_; }
+  float hoverThrust() const { return params_.hover_thrust; }
+  float tiltLimit() const { return params_.tilt_max; }
+  float thrustMin() const { return params_.thr_min; }
+  float thrustMax() const { return params_.thr_max; }
 
  private:
   void positionControl();
   void velocityControl(float dt);
   void accelerationControl();
 
-  // Gains and limits: PX4 defaults (DESIGN.md section 7).
-  Vec3 gain_pos_p_{0.95f, 0.95f, 1.f};
-  Vec3 gain_vel_p_{1.8f, 1.8f, 4.f};
-  Vec3 gain_vel_i_{0.4f, 0.4f, 2.f};
-  Vec3 gain_vel_d_{0.2f, 0.2f, 0.f};
-  float lim_vel_horizontal_{12.f};
-  float lim_vel_up_{3.f};
-  float lim_vel_down_{1.5f};
-  float lim_thr_min_{0.12f};
-  float lim_thr_max_{1.f};
-  float lim_thr_xy_margin_{0.3f};
-  float lim_tilt_{deg2rad(45.f)};
-  float hover_thrust_{0.5f};
-
+  PositionControlParams params_{};
   PositionControlStates states_{};
   Vec3 pos_sp_{kNaN, kNaN, kNaN};
   Vec3 vel_sp_{kNaN, kNaN, kNaN};
@@ -118,6 +113,12 @@ class PositionControl {
   Vec3 vel_int_{0.f, 0.f, 0.f};
   Vec2 thr_xy_produced_{kNaN, kNaN};
 };
+
+Result configure(PositionControl& module, const ParameterStore& store);
+
+// PX4's failsafe for a setpoint that cannot be flown: stop (zero velocity) on the axes that have a
+// velocity estimate, else only balance gravity (zero acceleration); x and y go together.
+TrajectorySetpoint failsafeSetpoint(const Vec3& velocity_estimate, float yaw);
 
 namespace control_math {
 

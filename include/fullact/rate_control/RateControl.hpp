@@ -9,8 +9,23 @@
 #include <cstdint>
 
 #include "fullact/common/math.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
+
+// PID, feed-forward and integrator limit per body axis (roll, pitch, yaw), all finite and >= 0.
+// PX4's K form (MC_*RATE_K multiplies P, I and D) is folded in by readParams.
+struct RateControlParams {
+  Vec3 gain_p{0.15f, 0.15f, 0.2f};
+  Vec3 gain_i{0.2f, 0.2f, 0.1f};
+  Vec3 gain_d{0.003f, 0.003f, 0.f};
+  Vec3 gain_ff{0.f, 0.f, 0.f};
+  Vec3 int_lim{0.3f, 0.3f, 0.3f};  // MC_RR_INT_LIM, MC_PR_INT_LIM, MC_YR_INT_LIM
+
+  Result validate() const;
+};
+
+void readParams(const ParameterStore& store, RateControlParams& out);
 
 // Per-axis saturation reported by the allocation: bit i set = axis i (roll, pitch, yaw) could not be
 // produced in the positive / negative direction.
@@ -21,7 +36,10 @@ struct TorqueSaturation {
 
 class RateControl {
  public:
-  // Gains >= 0 and finite; refused values keep the old ones.
+  // Refused values keep the old ones. The integrator is clamped into a new limit at once.
+  Result setParams(const RateControlParams& params);
+  const RateControlParams& params() const { return params_; }
+  // setParams with the other values kept.
   Result setPidGains(const Vec3& p, const Vec3& i, const Vec3& d);
   Result setIntegratorLimit(const Vec3& limit);
   Result setFeedForwardGain(const Vec3& ff);
@@ -40,13 +58,11 @@ class RateControl {
  private:
   void updateIntegral(Vec3 rate_error, float dt);
 
-  Vec3 gain_p_{0.15f, 0.15f, 0.2f};
-  Vec3 gain_i_{0.2f, 0.2f, 0.1f};
-  Vec3 gain_d_{0.003f, 0.003f, 0.f};
-  Vec3 gain_ff_{0.f, 0.f, 0.f};
-  Vec3 lim_int_{0.3f, 0.3f, 0.3f};
+  RateControlParams params_{};
   Vec3 rate_int_{0.f, 0.f, 0.f};
   TorqueSaturation saturation_{};
 };
+
+Result configure(RateControl& module, const ParameterStore& store);
 
 }  // namespace fullact

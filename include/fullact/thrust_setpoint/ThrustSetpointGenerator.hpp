@@ -14,6 +14,7 @@
 
 #include "fullact/common/math.hpp"
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
+#include "fullact/parameters/Parameters.hpp"
 
 namespace fullact {
 
@@ -36,6 +37,9 @@ struct ThrustSetpointParams {
 
   Result validate() const;
 };
+
+// Reads this struct's values from the store (FA_* values (and MPC_THR_HOVER)), without validation.
+void readParams(const ParameterStore& store, ThrustSetpointParams& out);
 
 enum ThrustSetpointFlags : uint16_t {
   kThrInputInvalid = 1u << 0,      // non-finite input: output held
@@ -79,5 +83,8 @@ class ThrustSetpointGenerator {
   ThrustSetpoint last_{};
   bool have_last_{false};
 };
+
+// readParams, then setParams (refused: the previous parameters stay in force).
+Result configure(ThrustSetpointGenerator& module, const ParameterStore& store);
 
 }  // namespace fullact

@@ -1,1 +1,0 @@
-target_sources(fullact PRIVATE AttitudeSetpointGenerator.cpp)

@@ -1,0 +1,404 @@
+// Member functions of LexicographicSimplex (declared in
+// fullact/control_allocation/detail/LexicographicSimplex.hpp, where the method is described). Included
+// by the translation units that solve LPs, which instantiate the sizes they use.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "fullact/control_allocation/detail/LexicographicSimplex.hpp"
+
+namespace fullact {
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+typename LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::Status LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterations) {
+  iterations_ = 0;
+  if (!dimensionsValid()) {
+    return Status::BadInput;
+  }
+  for (int j = 0; j < n_; ++j) {
+    if (!(lo_(j) <= hi_(j)) || !std::isfinite(lo_(j)) || !std::isfinite(hi_(j))) {
+      return Status::BadInput;
+    }
+  }
+  if (costs_changed_) {
+    for (int l = 0; l < levels_; ++l) {
+      ncost_[l] = 0;
+      for (int j = 0; j < kMaxVars; ++j) {
+        cost_dense_[l][j] = j < n_ + 2 * m_ ? costOf(l, j) : S(0);
+      }
+      for (int j = 0; j < n_ + 2 * m_; ++j) {
+        if (costOf(l, j) != 0) {
+          cost_val_[l][ncost_[l]] = costOf(l, j);
+          cost_var_[l][ncost_[l]++] = j;
+        }
+      }
+    }
+    costs_changed_ = false;
+  }
+  initialize();  // (level 0's reduced costs are fresh)
+
+  S col[kMaxRows];
+  // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
+  // every non-basic column whose reduced cost on it is significant is fixed where it is, since
+  // moving it off its value can only make that level worse. The later levels then never weigh a
+  // finished level's round-off against its tolerance, which in float could re-open that level
+  // and cycle. Candidates for entering (non-basic, not fixed, not fixed by their bounds) are the
+  // variables with non-zero pricing multipliers (setRate).
+  for (int j = 0; j < kPricedVars; ++j) {
+    clearRate(j);
+  }
+  for (int j = 0; j < n_; ++j) {
+    if (upperOf(j) - lowerOf(j) > 0) {
+      setRate(j);
+    }
+  }
+  for (int i = 0; i < m_; ++i) {  // the slack of each row that is not basic, at 0
+    setRate(basis_[i] < n_ + m_ ? n_ + m_ + i : n_ + i);
+  }
+  bool fresh = true;  // the level's reduced costs were just computed, not updated
+  bool moved = true;  // the iterate changed since the level was last checked for its best bounds
+  while (true) {
+    if (moved) {
+      moved = false;
+      if (atBestBounds(level_)) {
+        holdAtBestBounds(level_);
+        if (!nextLevel()) {
+          return Status::Optimal;
+        }
+        fresh = true;
+        continue;
+      }
+    }
+    if (iterations_ >= max_iterations) {
+      return Status::IterationLimit;
+    }
+    // Dantzig's rule; Bland's (lowest index) once half the budget is spent, which rules out cycling
+    // on degenerate vertices.
+    const bool bland = iterations_ * 2 > max_iterations;
+    const int enter = price(bland);
+    if (enter < 0) {
+      // The updated reduced costs carry the round-off of every pivot since the start; before the
+      // level is declared optimal (and columns are fixed on its account), price it once more with
+      // reduced costs recomputed from the current tableau.
+      if (!fresh) {
+        refreshReducedCosts(level_);
+        fresh = true;
+        continue;
+      }
+      if (level_ + 1 < levels_) {  // (nothing after the last level to protect it from)
+        fixSignificant();
+      }
+      if (!nextLevel()) {
+        return Status::Optimal;
+      }
+      continue;
+    }
+    fresh = false;
+    moved = true;
+    ++iterations_;
+
+    // Ratio test: x_enter moves by s * delta; basic variable i moves by g_i * delta.
+    const S s = state_[enter] == kAtUpper   ? S(-1)
+                : state_[enter] == kAtLower ? S(1)
+                                            : (reducedCost(enter) > 0 ? S(-1) : S(1));
+    for (int i = 0; i < kMaxRows; ++i) {
+      col[i] = i < m_ ? tableau(i, enter) : S(0);
+    }
+    // Distance to the entering variable's own bound (inf for slacks).
+    const S own = s > 0 ? upperOf(enter) - value_(enter) : value_(enter) - lowerOf(enter);
+    const int leave_row = ratioTest(s, col, own);
+    const S best = leave_row < 0 ? own : limit_[leave_row];
+    if (!std::isfinite(best)) {
+      return Status::Unbounded;
+    }
+    for (int i = 0; i < m_; ++i) {
+      beta_(i) += -s * col[i] * best;
+    }
+    const S entering_value = value_(enter) + s * best;
+    if (leave_row < 0) {  // the entering variable reached its own bound, basis unchanged
+      state_[enter] = s > 0 ? kAtUpper : kAtLower;
+      setRate(enter);
+      value_(enter) = s > 0 ? upperOf(enter) : lowerOf(enter);
+      continue;
+    }
+    const int leave = basis_[leave_row];
+    const S g_leave = -s * col[leave_row];
+    basic_[leave] = false;
+    state_[leave] = g_leave > 0 ? kAtUpper : kAtLower;
+    value_(leave) = g_leave > 0 ? upperOf(leave) : lowerOf(leave);
+    pivot(leave_row, enter, col);
+    clearRate(enter);  // (no longer a candidate)
+    if (upperOf(leave) - lowerOf(leave) > 0) {
+      setRate(leave);
+    }
+    setBasic(leave_row, enter);
+    beta_(leave_row) = entering_value;
+  }
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::setRate(int j) {
+  static constexpr S kUp[3] = {S(1), S(-1), S(0)};  // by State
+  static constexpr S kInside[3] = {S(0), S(0), S(1)};
+  up_[j] = kUp[state_[j]];
+  inside_[j] = kInside[state_[j]];
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+int LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::price(bool bland) const {
+  using Row = Eigen::Array<S, kPricedVars, 1>;
+  const S tol = SimplexTolerances<S>::cost;
+  const Eigen::Map<const Row> rc(rc_);
+  Row rate = Eigen::Map<const Row>(up_) * rc - Eigen::Map<const Row>(inside_) * rc.abs();
+  if (bland) {
+    for (int j = 0; j < kPricedVars; ++j) {
+      if (rate[j] < -tol) {
+        return j;
+      }
+    }
+    return -1;
+  }
+  const S least = rate.minCoeff();
+  if (!(least < -tol)) {
+    return -1;
+  }
+  for (int j = 0; j < kPricedVars; ++j) {
+    if (rate[j] == least) {
+      return j;
+    }
+  }
+  return -1;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+int LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::ratioTest(S s, const S* col, S own) {
+  const S inf = std::numeric_limits<S>::infinity();
+  const S ptol = SimplexTolerances<S>::pivot;
+  S mag[kMaxRows];
+  for (int i = 0; i < kMaxRows; ++i) {
+    const S g = -s * col[i];
+    const S ag = std::fabs(g);
+    const bool blocks = ag > ptol;
+    // Step to the lower bound (g < 0) or to the upper one (g > 0; inf for slacks): of the two
+    // quotients the one toward the bound being approached is the non-negative one, so their
+    // maximum is the step (clamped at 0 against round-off) without a branch on the sign.
+    const S gs = blocks ? g : S(1);
+    const S to_lower = (beta_(i) - basic_lo_[i]) / -gs;
+    const S to_upper = (basic_hi_[i] - beta_(i)) / gs;
+    const S lim = to_lower > to_upper ? to_lower : to_upper;
+    limit_[i] = blocks ? (lim < 0 ? S(0) : lim) : inf;
+    mag[i] = blocks ? ag : S(0);
+  }
+  // Selections without data-dependent branches (mispredicted ones cost more than the arithmetic):
+  // the least limit, then among the rows at it the largest pivot.
+  S least = inf;
+  for (int i = 0; i < m_; ++i) {
+    least = limit_[i] < least ? limit_[i] : least;
+  }
+  if (!(least < own)) {
+    return -1;
+  }
+  int leave_row = 0;
+  S best_pivot = -1;
+  for (int i = 0; i < m_; ++i) {
+    const S key = limit_[i] == least ? mag[i] : S(-1);
+    leave_row = key > best_pivot ? i : leave_row;
+    best_pivot = key > best_pivot ? key : best_pivot;
+  }
+  return leave_row;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
+  for (int j = 0; j < kMaxVars; ++j) {
+    basic_[j] = false;
+  }
+  for (int j = 0; j < n_; ++j) {
+    const S lo = lo_(j);
+    const S hi = hi_(j);
+    lo_v_[j] = lo;
+    hi_v_[j] = hi;
+    const S start = has_start_ ? start_(j) : lo;
+    const S v = start < lo ? lo : (start > hi ? hi : start);
+    value_(j) = v;
+    state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
+  }
+  for (int j = n_; j < n_ + 2 * m_; ++j) {  // elastic slacks: [0, inf), at 0
+    lo_v_[j] = 0;
+    hi_v_[j] = std::numeric_limits<S>::infinity();
+    value_(j) = 0;
+    state_[j] = kAtLower;
+  }
+  for (int i = 0; i < m_; ++i) {
+    S r = b_(i);
+    for (int j = 0; j < n_; ++j) {
+      r -= A_(i, j) * value_(j);
+    }
+    // Basic slack: q_i (column +e_i) for a non-negative residual, p_i (column -e_i) otherwise;
+    // the tableau row is the original row divided by that column's coefficient.
+    const S sign = r >= 0 ? S(1) : S(-1);
+    for (int j = 0; j < n_; ++j) {
+      T_(i, j) = sign * A_(i, j);
+    }
+    for (int k = 0; k < m_; ++k) {
+      T_(i, n_ + k) = k == i ? sign : S(0);
+    }
+    setBasic(i, r >= 0 ? n_ + m_ + i : n_ + i);
+    beta_(i) = sign * r;
+  }
+  level_ = 0;
+  refreshReducedCosts(0);
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::fixSignificant() {
+  using Row = Eigen::Array<S, kPricedVars, 1>;
+  const S tol = SimplexTolerances<S>::cost;
+  Eigen::Map<Row> up(up_);
+  Eigen::Map<Row> inside(inside_);
+  const Row keep = (Eigen::Map<const Row>(rc_).abs() <= tol).template cast<S>();
+  up *= keep;
+  inside *= keep;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::atBestBounds(int l) const {
+  for (int k = 0; k < ncost_[l]; ++k) {
+    const int j = cost_var_[l][k];
+    const S target = cost_val_[l][k] > 0 ? lowerOf(j) : upperOf(j);
+    if (basic_[j] || value_(j) != target) {
+      return false;
+    }
+  }
+  return true;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::holdAtBestBounds(int l) {
+  for (int k = 0; k < ncost_[l]; ++k) {
+    const int j = cost_var_[l][k];
+    clearRate(j);
+  }
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
+  const S tol = SimplexTolerances<S>::cost;
+  while (level_ + 1 < levels_) {
+    ++level_;
+    const int l = level_;
+    if (atBestBounds(l)) {
+      holdAtBestBounds(l);
+      continue;
+    }
+    bool basic_cost = false;
+    bool improving = false;
+    for (int k = 0; k < ncost_[l]; ++k) {
+      const int j = cost_var_[l][k];
+      if (basic_[j]) {
+        basic_cost = true;
+        break;
+      }
+      if (!isCandidate(j)) {  // (fixed, or fixed by its bounds)
+        continue;
+      }
+      const S c = cost_val_[l][k];
+      const S v = state_[j] == kAtUpper ? -c : (state_[j] == kAtLower ? c : -std::fabs(c));
+      improving = improving || v < -tol;
+    }
+    if (basic_cost || improving) {
+      refreshReducedCosts(l);
+      return true;
+    }
+    for (int k = 0; k < ncost_[l]; ++k) {
+      const int j = cost_var_[l][k];
+      if (std::fabs(cost_val_[l][k]) > tol) {
+        clearRate(j);
+      }
+    }
+  }
+  return false;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCosts(int l) {
+  for (int j = 0; j < kMaxVars; ++j) {
+    rc_[j] = cost_dense_[l][j];
+  }
+  // Usually few basic variables carry a cost on a given level.
+  for (int i = 0; i < m_; ++i) {
+    const S cb = cost_dense_[l][basis_[i]];
+    if (cb != 0) {
+      subtractRow(cb, i);
+    }
+  }
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::subtractRow(S f, int i) {
+  // The products first, over the full fixed-width row into a local array (vectorized, and not
+  // aliasing rc_), then the same sums as element by element.
+  const S* const ti = T_.data() + i * kMaxCols;
+  S t[kMaxCols];
+  for (int j = 0; j < kMaxCols; ++j) {
+    t[j] = f * ti[j];
+  }
+  for (int j = 0; j < n_; ++j) {
+    rc_[j] -= t[j];
+  }
+  // p's and q's entries, in fixed-width loops (past m_ the row's entries are 0).
+  S* const rp = rc_ + n_;
+  const S* const ts = t + n_;
+  for (int k = 0; k < kMaxRows; ++k) {
+    rp[k] += ts[k];
+  }
+  S* const rq = rc_ + n_ + m_;
+  for (int k = 0; k < kMaxRows; ++k) {
+    rq[k] -= ts[k];
+  }
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int q, const S* col) {
+  // Full fixed-width rows (the unused columns are 0 and stay 0): a constant trip count the
+  // compiler vectorizes, with the same per-element arithmetic.
+  const S inv = S(1) / col[r];
+  S* const trow = T_.data() + r * kMaxCols;
+  S tr[kMaxCols];  // (a copy: provably not aliasing the rows updated below)
+  for (int j = 0; j < kMaxCols; ++j) {
+    trow[j] *= inv;
+    tr[j] = trow[j];
+  }
+  for (int i = 0; i < m_; ++i) {
+    const S f = col[i];
+    if (i == r || f == 0) {
+      continue;
+    }
+    S* const ti = T_.data() + i * kMaxCols;
+    for (int j = 0; j < kMaxCols; ++j) {
+      ti[j] -= f * tr[j];
+    }
+  }
+  // Only the level being optimized is kept up to date: finished levels are no longer priced, and
+  // a later level's reduced costs are computed afresh when its turn comes.
+  const S f = rc_[q];
+  if (f != 0) {
+    subtractRow(f, r);
+  }
+  // Exact unit column (and zero reduced cost) for the entering variable; an elastic pair's
+  // reduced costs always add up to twice its weight.
+  const bool is_p = q >= n_ && q < n_ + m_;
+  const int sc = q < n_ ? q : (is_p ? q : q - m_);
+  const S unit = is_p ? S(-1) : S(1);
+  for (int i = 0; i < m_; ++i) {
+    T_(i, sc) = i == r ? unit : S(0);
+  }
+  rc_[q] = 0;
+  if (q >= n_) {
+    const int k = is_p ? q - n_ : q - n_ - m_;
+    rc_[is_p ? n_ + m_ + k : n_ + k] = S(2) * w_(level_, k);
+  }
+}
+
+}  // namespace fullact

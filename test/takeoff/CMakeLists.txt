@@ -1,0 +1,1 @@
+fullact_add_test(test_takeoff SOURCES test_takeoff.cpp MODULES takeoff LABELS control)
