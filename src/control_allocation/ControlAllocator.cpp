@@ -83,6 +83,14 @@ Result ControlAllocatorParams::validate() const {
   return Result::success();
 }
 
+Result ControlAllocator::setPivotLimit(int pivots) {
+  if (pivots < 1 || pivots > kMaxPivots) {
+    return Result::failure("allocation pivot limit out of range [1, 64]");
+  }
+  pivot_limit_ = pivots;
+  return Result::success();
+}
+
 Result ControlAllocator::setParams(const ControlAllocatorParams& params) {
   const Result r = params.validate();
   if (!r) {
@@ -236,7 +244,7 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
     lp_.setStart(j, u_pinv(j));
   }
   using Lp = decltype(lp_);
-  const Lp::Status solved = lp_.solve(kMaxPivots);
+  const Lp::Status solved = lp_.solve(pivot_limit_);
   iterations = lp_.iterations();
   if (solved == Lp::Status::IterationLimit) {
     status = AllocationStatus::IterationLimit;  // the iterate is within the box: still usable

@@ -223,6 +223,35 @@ TEST(ControlAllocator, FlatHexaDropsOnlyLateralThrust) {
   EXPECT_TRUE(o.saturation_negative[kThrustY]);
 }
 
+// A pivot budget too small for an unattainable demand: the LP stops early and says so; the commands
+// are still within the rotor limits and the achieved wrench is reported truthfully. With the full
+// budget the same demand ends Ok.
+TEST(ControlAllocator, AnIterationLimitIsReportedNotHidden) {
+  ControlAllocator a = makeAllocator("paper_hexa.params");
+  const Vec3 torque(0.4f, -0.3f, 0.2f);
+  const Vec3 thrust(0.3f, 0.2f, -0.9f);
+  const AllocationOutput full = a.allocate(torque, thrust);
+  ASSERT_EQ(full.status, AllocationStatus::Ok);
+  ASSERT_GT(full.iterations, 1);
+  ASSERT_TRUE(a.setPivotLimit(1));
+  const AllocationOutput cut = a.allocate(torque, thrust);
+  EXPECT_EQ(cut.status, AllocationStatus::IterationLimit);
+  EXPECT_EQ(cut.iterations, 1);
+  const Effectiveness& eff = a.effectiveness();
+  Eigen::Matrix<float, 6, 1> w = Eigen::Matrix<float, 6, 1>::Zero();
+  for (int i = 0; i < eff.rotorCount(); ++i) {
+    const float u = cut.u[static_cast<size_t>(i)];
+    EXPECT_GE(u, eff.uMin()(i) - 1e-6f);
+    EXPECT_LE(u, eff.uMax()(i) + 1e-6f);
+    w += eff.matrix().col(i) * u;
+  }
+  EXPECT_TRUE(w.head<3>().isApprox(cut.torque_achieved, 1e-5f));
+  EXPECT_STREQ(toString(cut.status), "iteration_limit");
+  EXPECT_FALSE(a.setPivotLimit(0));
+  EXPECT_FALSE(a.setPivotLimit(65));
+  EXPECT_EQ(a.pivotLimit(), 1);
+}
+
 TEST(ControlAllocator, BadInput) {
   ControlAllocator a;
   // No effectiveness yet: zeros, nothing saturated claimed.

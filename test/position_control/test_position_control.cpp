@@ -2,6 +2,8 @@
 // gravity compensated).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <random>
 
 #include "fullact/position_control/PositionControl.hpp"
@@ -419,6 +421,45 @@ TEST_F(PositionControlTest, SettersRefuseBadValues) {
   // Behaviour unchanged: hover at 0.5.
   ASSERT_TRUE(run(positionSetpoint(Vec3::Zero())));
   EXPECT_TRUE(pc.thrustSetpoint().isApprox(Vec3(0.f, 0.f, -0.5f)));
+}
+
+// Parameters are validated as one set: refused as a whole, the previous values stay in force.
+TEST_F(PositionControlTest, ParamsAreValidatedAsASet) {
+  PositionControlParams p = pc.params();
+  p.thr_min = 0.3f;
+  p.hover_thrust = 0.25f;  // each fine alone, inconsistent together
+  p.pos_p = Vec3(2.f, 2.f, 2.f);
+  const Result r = pc.setParams(p);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.message).find("MPC_THR_HOVER"), std::string::npos);
+  EXPECT_FLOAT_EQ(pc.params().pos_p.x(), 0.95f);
+  p.hover_thrust = 0.35f;
+  EXPECT_TRUE(pc.setParams(p));
+  EXPECT_FLOAT_EQ(pc.params().pos_p.x(), 2.f);
+  ParameterStore store;
+  ASSERT_TRUE(store.setFloat(ParamId::MPC_XY_P, 1.5f));
+  ASSERT_TRUE(configure(pc, store));
+  EXPECT_FLOAT_EQ(pc.params().pos_p.y(), 1.5f);
+  EXPECT_FLOAT_EQ(pc.params().tilt_max, deg2rad(store.getFloat(ParamId::MPC_TILTMAX_AIR)));
+}
+
+// The failsafe stops where a velocity estimate exists, else balances gravity; x and y as a pair.
+TEST(PositionControlFailsafe, StopsOrBalancesGravityPerAxis) {
+  TrajectorySetpoint fs = failsafeSetpoint(Vec3(1.f, 2.f, 3.f), 0.4f);
+  EXPECT_TRUE(fs.velocity.isZero());
+  EXPECT_TRUE(fs.acceleration.hasNaN());
+  EXPECT_TRUE(fs.position.hasNaN());
+  EXPECT_FLOAT_EQ(fs.yaw, 0.4f);
+  fs = failsafeSetpoint(Vec3(kNaN, 2.f, kNaN), 0.f);  // one horizontal axis unknown: both by accel
+  EXPECT_TRUE(std::isnan(fs.velocity.x()) && std::isnan(fs.velocity.y()) && std::isnan(fs.velocity.z()));
+  EXPECT_EQ(fs.acceleration, Vec3::Zero());
+  PositionControl pc;
+  PositionControlStates s;
+  s.velocity = Vec3(kNaN, kNaN, kNaN);
+  pc.setState(s);
+  pc.setInputSetpoint(failsafeSetpoint(s.velocity, 0.f));
+  ASSERT_TRUE(pc.update(0.02f));  // flyable without any estimate
+  EXPECT_TRUE(pc.thrustSetpoint().isApprox(Vec3(0.f, 0.f, -0.5f)));  // hover thrust
 }
 
 // Point mass driven by the thrust (hover thrust = one g) converges to a position step, without

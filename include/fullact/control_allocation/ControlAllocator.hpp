@@ -51,7 +51,7 @@ void readParams(const ParameterStore& store, ControlAllocatorParams& out);
 // How the last allocation ended. Anything but Ok is also a status flag of the flight controller.
 enum class AllocationStatus : uint8_t {
   Ok = 0,              // as the method defines it (for Prioritized: the LP's exact optimum)
-  IterationLimit = 1,  // the LP stopped at kMaxPivots: the best commands found so far (in bounds)
+  IterationLimit = 1,  // the LP stopped at its pivot limit: the best commands so far (in bounds)
   SolverFailed = 2,    // the LP refused its input: clipped pseudo-inverse used instead
 };
 const char* toString(AllocationStatus s);
@@ -79,6 +79,11 @@ class ControlAllocator {
  public:
   static constexpr int kMaxPivots = 64;
   static constexpr float kSaturationTolerance = 1e-5f;
+
+  // Pivot budget of the prioritised method's LP, in [1, kMaxPivots] (default kMaxPivots): a board
+  // with a tighter rate-loop budget lowers it, and tests use it to reach the limit on purpose.
+  Result setPivotLimit(int pivots);
+  int pivotLimit() const { return pivot_limit_; }
 
   // Takes a copy of the effectiveness (valid() required).
   Result setEffectiveness(const Effectiveness& effectiveness);
@@ -111,6 +116,7 @@ class ControlAllocator {
   Effectiveness eff_{};
   AllocationMethod method_{AllocationMethod::Prioritized};
   AllocationPriority priority_{AllocationPriority::RollPitchYawThrustLateral};
+  int pivot_limit_{kMaxPivots};
   static constexpr int kMaxLevels = 4;
   // Structural variables: the rotor commands, then one scale per priority level. Two objectives per
   // level (see allocatePrioritized).
