@@ -42,7 +42,10 @@ if(FULLACT_BUILD_BOARDS AND NOT FULLACT_BOARD_PARAM_FILE)
   set(FULLACT_BOARD_PARAM_FILE sih.def)
 endif()
 # Firmware rules: float maths must not silently promote to double, no exceptions or RTTI needed.
-set(FULLACT_LIBRARY_OPTIONS ${FULLACT_WARNINGS} -Wdouble-promotion -fno-exceptions -fno-rtti)
+# PX4-Matrix's warning set on top: implicit narrowing, sign changes and C casts are errors in
+# firmware code.
+set(FULLACT_LIBRARY_OPTIONS ${FULLACT_WARNINGS} -Wdouble-promotion -Wconversion -Wsign-conversion
+    -Wold-style-cast -Wcast-qual -Wswitch-default -fno-exceptions -fno-rtti)
 add_subdirectory(src)
 add_library(fullact INTERFACE)
 add_library(fullact::fullact ALIAS fullact)

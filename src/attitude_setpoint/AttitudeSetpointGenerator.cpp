@@ -24,15 +24,10 @@ bool isUnitQuat(const Quat& q) {
 }  // namespace
 
 const char* toString(AttitudeStrategy s) {
-  switch (s) {
-    case AttitudeStrategy::FullTilt: return "full_tilt";
-    case AttitudeStrategy::MinimumTilt: return "min_tilt";
-    case AttitudeStrategy::ZeroTilt: return "zero_tilt";
-    case AttitudeStrategy::FixedTilt: return "fixed_tilt";
-    case AttitudeStrategy::FixedAttitude: return "fixed_attitude";
-    case AttitudeStrategy::FullPose: return "full_pose";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"full_tilt",  "min_tilt",       "zero_tilt",
+                                           "fixed_tilt", "fixed_attitude", "full_pose"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == kAttitudeStrategyCount, "one name each");
+  return enumName(kNames, static_cast<int>(s));
 }
 
 Result AttitudeSetpointParams::validate() const {

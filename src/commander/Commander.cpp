@@ -3,14 +3,10 @@
 namespace fullact {
 
 const char* toString(FlightState s) {
-  switch (s) {
-    case FlightState::Disarmed: return "disarmed";
-    case FlightState::Armed: return "armed";
-    case FlightState::Takeoff: return "takeoff";
-    case FlightState::Flying: return "flying";
-    case FlightState::Landing: return "landing";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"disarmed", "armed", "takeoff", "flying", "landing"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == static_cast<int>(FlightState::Landing) + 1,
+                "one name per state");
+  return enumName(kNames, static_cast<int>(s));
 }
 
 Result CommanderParams::validate() const {

@@ -31,7 +31,7 @@ Result validateGeometry(const AirframeGeometry& g) {
     return Result::failure("rotor count out of range [1, 12]");
   }
   for (int i = 0; i < g.count; ++i) {
-    const RotorGeometry& r = g.rotors[static_cast<size_t>(i)];
+    const RotorGeometry& r = g.rotors[i];
     if (!finite3(r.position) || !finite3(r.axis) || !isFinite(r.ct) || !isFinite(r.km) ||
         !isFinite(r.u_min)) {
       return Result::failure("rotor geometry has a NaN or infinite value");
@@ -46,7 +46,7 @@ Result validateGeometry(const AirframeGeometry& g) {
       return Result::failure("rotor minimum command must be in [0, 1)");
     }
     for (int j = 0; j < i; ++j) {
-      const RotorGeometry& o = g.rotors[static_cast<size_t>(j)];
+      const RotorGeometry& o = g.rotors[j];
       // Two rotors at one point with one axis are the same rotor entered twice; coaxial pairs
       // (same position, opposite axis) are legitimate.
       if ((o.position - r.position).norm() < 1e-4f &&
@@ -82,7 +82,7 @@ Result geometryFromParameters(ParameterLookup get, void* ctx, AirframeGeometry& 
   g.count = static_cast<int>(count_f);
   char name[24];
   for (int i = 0; i < g.count; ++i) {
-    RotorGeometry& r = g.rotors[static_cast<size_t>(i)];
+    RotorGeometry& r = g.rotors[i];
     struct Field {
       const char* suffix;
       float* dst;

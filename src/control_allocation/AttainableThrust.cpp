@@ -98,14 +98,12 @@ Result computeLateralThrustLimit(const Effectiveness& eff, LateralThrustLimit& o
   }
   LateralThrustLimit::Table table{};
   if (eff.fullyActuated()) {
-    for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
-      const float dir = 2.f * kPi * static_cast<float>(i) /
-                        static_cast<float>(LateralThrustLimit::kDirections);
-      for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
+    for (size_t i = 0; i < table.size(); ++i) {
+      const float dir = 2.f * kPi * static_cast<float>(i) / static_cast<float>(table.size());
+      for (size_t j = 0; j < table[i].size(); ++j) {
         const float normal = LateralThrustLimit::kNormalMax * static_cast<float>(j) /
-                             static_cast<float>(LateralThrustLimit::kNormalLevels - 1);
-        table[static_cast<size_t>(i)][static_cast<size_t>(j)] =
-            attainableLateralThrust(eff, dir, normal);
+                             static_cast<float>(table[i].size() - 1);
+        table[i][j] = attainableLateralThrust(eff, dir, normal);
       }
     }
   }

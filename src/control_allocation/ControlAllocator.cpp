@@ -63,12 +63,11 @@ void ControlAllocator::configureLp() {
 }
 
 const char* toString(AllocationStatus s) {
-  switch (s) {
-    case AllocationStatus::Ok: return "ok";
-    case AllocationStatus::IterationLimit: return "iteration_limit";
-    case AllocationStatus::SolverFailed: return "solver_failed";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"ok", "iteration_limit", "solver_failed"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) ==
+                    static_cast<int>(AllocationStatus::SolverFailed) + 1,
+                "one name per status");
+  return enumName(kNames, static_cast<int>(s));
 }
 
 Result ControlAllocatorParams::validate() const {
@@ -307,19 +306,16 @@ AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& t
   }
   const Wrench achieved = eff_.matrix() * u;
   out.count = n;
-  for (int i = 0; i < kMaxRotors; ++i) {
-    out.u[static_cast<size_t>(i)] = u(i);
-  }
+  Eigen::Map<Rotors>(out.u.data()) = u;
   out.torque_achieved = achieved.head<3>();
   out.thrust_achieved = achieved.tail<3>();
   out.unallocated_torque = d.head<3>() - out.torque_achieved;
   out.unallocated_thrust = d.tail<3>() - out.thrust_achieved;
-  for (int r = 0; r < 6; ++r) {
-    const float e = d(r) - achieved(r);
-    out.saturation_positive[static_cast<size_t>(r)] = e > kSaturationTolerance;
-    out.saturation_negative[static_cast<size_t>(r)] = e < -kSaturationTolerance;
-    out.saturated = out.saturated || std::fabs(e) > kSaturationTolerance;
-  }
+  using Flags = Eigen::Array<bool, 6, 1>;
+  const Eigen::Array<float, 6, 1> e = (d - achieved).array();
+  Eigen::Map<Flags>(out.saturation_positive.data()) = e > kSaturationTolerance;
+  Eigen::Map<Flags>(out.saturation_negative.data()) = e < -kSaturationTolerance;
+  out.saturated = (e.abs() > kSaturationTolerance).any();
   return out;
 }
 

@@ -15,7 +15,7 @@ Result Effectiveness::setGeometry(const AirframeGeometry& g) {
   float f_max = 0.f;
   float arm_sum = 0.f;
   for (int i = 0; i < g.count; ++i) {
-    const RotorGeometry& r = g.rotors[static_cast<size_t>(i)];
+    const RotorGeometry& r = g.rotors[i];
     const Vec3 a = r.axis.normalized();
     const Vec3 force = r.ct * a;
     phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;

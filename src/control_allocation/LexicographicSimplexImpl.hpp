@@ -38,7 +38,7 @@ typename LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::Status Lexic
   }
   initialize();  // (level 0's reduced costs are fresh)
 
-  S col[kMaxRows];
+  S col[dim(kMaxRows)];
   // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
   // every non-basic column whose reduced cost on it is significant is fixed where it is, since
   // moving it off its value can only make that level worse. The later levels then never weigh a
@@ -175,7 +175,7 @@ template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 int LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::ratioTest(S s, const S* col, S own) {
   const S inf = std::numeric_limits<S>::infinity();
   const S ptol = SimplexTolerances<S>::pivot;
-  S mag[kMaxRows];
+  S mag[dim(kMaxRows)];
   for (int i = 0; i < kMaxRows; ++i) {
     const S g = -s * col[i];
     const S ag = std::fabs(g);
@@ -340,7 +340,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::subtractRow(S f,
   // The products first, over the full fixed-width row into a local array (vectorized, and not
   // aliasing rc_), then the same sums as element by element.
   const S* const ti = T_.data() + i * kMaxCols;
-  S t[kMaxCols];
+  S t[dim(kMaxCols)];
   for (int j = 0; j < kMaxCols; ++j) {
     t[j] = f * ti[j];
   }
@@ -365,7 +365,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int
   // compiler vectorizes, with the same per-element arithmetic.
   const S inv = S(1) / col[r];
   S* const trow = T_.data() + r * kMaxCols;
-  S tr[kMaxCols];  // (a copy: provably not aliasing the rows updated below)
+  S tr[dim(kMaxCols)];  // (a copy: provably not aliasing the rows updated below)
   for (int j = 0; j < kMaxCols; ++j) {
     trow[j] *= inv;
     tr[j] = trow[j];

@@ -6,6 +6,17 @@ namespace {
 
 bool unitQuat(const Quat& q) { return isFinite(q) && std::fabs(q.norm() - 1.f) < 1e-2f; }
 
+// The torque axes the allocation could not produce, as bits for the rate controller's anti-windup.
+TorqueSaturation torqueSaturation(const AllocationOutput& a) {
+  TorqueSaturation s;
+  for (size_t i = 0; i < 3; ++i) {  // roll, pitch, yaw
+    const auto bit = static_cast<uint8_t>(1u << i);
+    s.positive = static_cast<uint8_t>(s.positive | (a.saturation_positive[i] ? bit : 0u));
+    s.negative = static_cast<uint8_t>(s.negative | (a.saturation_negative[i] ? bit : 0u));
+  }
+  return s;
+}
+
 // Keeps the first refusal of a sequence of calls.
 void keepFirst(Result& first, const Result& r) {
   if (first && !r) {
@@ -149,9 +160,10 @@ void FlightController::idleOutput(bool rotors_off) {
   const Effectiveness& eff = effectiveness();
   out_.count = eff.valid() ? eff.rotorCount() : 0;
   out_.u.fill(0.f);
-  for (int i = 0; i < out_.count && !rotors_off; ++i) {
-    // Armed on the ground: unidirectional rotors idle at their minimum, reversible ones stopped.
-    out_.u[static_cast<size_t>(i)] = std::fmax(eff.uMin()(i), 0.f);
+  if (!rotors_off) {
+    // Armed on the ground: unidirectional rotors idle at their minimum, reversible ones stopped
+    // (unused rotors have a zero minimum).
+    Eigen::Map<Effectiveness::RotorVector>(out_.u.data()) = eff.uMin().cwiseMax(0.f);
   }
   out_.torque_sp.setZero();
   out_.rate_sp.setZero();
@@ -213,12 +225,7 @@ void FlightController::runRate(float dt, const VehicleState& state) {
   // What the rotors will really push horizontally, for the position controller's anti-windup.
   const Vec3 produced_ned = state.attitude * a.thrust_achieved;
   position_control_.setProducedHorizontalThrust(produced_ned.head<2>());
-  TorqueSaturation sat;
-  for (int i = 0; i < 3; ++i) {
-    if (a.saturation_positive[static_cast<size_t>(i)]) sat.positive |= static_cast<uint8_t>(1u << i);
-    if (a.saturation_negative[static_cast<size_t>(i)]) sat.negative |= static_cast<uint8_t>(1u << i);
-  }
-  rate_control_.setSaturationStatus(sat);
+  rate_control_.setSaturationStatus(torqueSaturation(a));
   out_.u = a.u;
   out_.count = a.count;
   out_.torque_sp = torque;

@@ -2,6 +2,17 @@
 
 namespace fullact {
 
+namespace {
+
+// Row entry j0 + f of a per-normal-thrust row (0 <= j0 < the last index, f in [0, 1)).
+template <typename Row>
+float lerpAt(const Row& row, int j0, float f) {
+  const auto j = static_cast<size_t>(j0);
+  return row[j] * (1.f - f) + row[j + 1] * f;
+}
+
+}  // namespace
+
 Result LateralThrustLimit::setConstant(float lat_max) {
   if (!std::isfinite(lat_max) || lat_max < 0.f) {
     return Result::failure("lateral thrust limit must be finite and >= 0");
@@ -20,12 +31,12 @@ Result LateralThrustLimit::setTable(const Table& table) {
     }
   }
   table_ = table;
-  for (int j = 0; j < kNormalLevels; ++j) {
-    float m = table_[0][static_cast<size_t>(j)];
+  for (size_t j = 0; j < min_by_level_.size(); ++j) {
+    float m = table_[0][j];
     for (const auto& row : table_) {
-      m = row[static_cast<size_t>(j)] < m ? row[static_cast<size_t>(j)] : m;
+      m = row[j] < m ? row[j] : m;
     }
-    min_by_level_[static_cast<size_t>(j)] = m;
+    min_by_level_[j] = m;
   }
   is_table_ = true;
   return Result::success();
@@ -37,8 +48,7 @@ float LateralThrustLimit::interpolateNormal(int dir_index, float normal_index) c
   if (j0 >= kNormalLevels - 1) {
     return row[kNormalLevels - 1];
   }
-  const float f = normal_index - static_cast<float>(j0);
-  return row[static_cast<size_t>(j0)] * (1.f - f) + row[static_cast<size_t>(j0 + 1)] * f;
+  return lerpAt(row, j0, normal_index - static_cast<float>(j0));
 }
 
 float LateralThrustLimit::maxLateral(float direction, float normal) const {
@@ -111,9 +121,7 @@ float LateralThrustLimit::minOverDirections(float normal) const {
   if (j0 >= kNormalLevels - 1) {
     return min_by_level_[kNormalLevels - 1];
   }
-  const float f = nj - static_cast<float>(j0);
-  return min_by_level_[static_cast<size_t>(j0)] * (1.f - f) +
-         min_by_level_[static_cast<size_t>(j0 + 1)] * f;
+  return lerpAt(min_by_level_, j0, nj - static_cast<float>(j0));
 }
 
 }  // namespace fullact

@@ -23,7 +23,7 @@ bool findParam(const char* name, ParamId* id) {
 }
 
 Result validateParam(ParamId id, float value) {
-  if (static_cast<size_t>(id) >= kParamCount) {
+  if (paramIndex(id) >= kParamCount) {
     return Result::failure("unknown parameter id");
   }
   const ParamMeta& m = paramMeta(id);
@@ -67,17 +67,17 @@ void ParameterStore::store(size_t index, Value v) {
 }
 
 float ParameterStore::getFloat(ParamId id) const {
-  const size_t i = static_cast<size_t>(id);
+  const size_t i = paramIndex(id);
   return kParamMeta[i].type == ParamType::INT32 ? static_cast<float>(values_[i].i) : values_[i].f;
 }
 
 int32_t ParameterStore::getInt(ParamId id) const {
-  const size_t i = static_cast<size_t>(id);
+  const size_t i = paramIndex(id);
   return kParamMeta[i].type == ParamType::INT32 ? values_[i].i : static_cast<int32_t>(values_[i].f);
 }
 
 Result ParameterStore::setFloat(ParamId id, float value) {
-  if (static_cast<size_t>(id) >= kParamCount) {
+  if (paramIndex(id) >= kParamCount) {
     return Result::failure("unknown parameter id");
   }
   if (paramMeta(id).type != ParamType::FLOAT) {
@@ -87,7 +87,7 @@ Result ParameterStore::setFloat(ParamId id, float value) {
 }
 
 Result ParameterStore::setInt(ParamId id, int32_t value) {
-  if (static_cast<size_t>(id) >= kParamCount) {
+  if (paramIndex(id) >= kParamCount) {
     return Result::failure("unknown parameter id");
   }
   if (paramMeta(id).type != ParamType::INT32) {
@@ -101,7 +101,7 @@ Result ParameterStore::set(ParamId id, float value) {
   if (!r) {
     return r;
   }
-  const size_t i = static_cast<size_t>(id);
+  const size_t i = paramIndex(id);
   Value v;
   if (kParamMeta[i].type == ParamType::INT32) {
     v.i = static_cast<int32_t>(value);
@@ -341,7 +341,7 @@ Result loadParamsText(ParameterStore& store, const char* text, size_t len, Param
       return lr;
     }
     if (pl.has_param) {
-      const size_t i = static_cast<size_t>(pl.id);
+      const size_t i = paramIndex(pl.id);
       if (seen[i]) {
         return failLine(err, line_no, "parameter appears twice");
       }

@@ -119,12 +119,9 @@ Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* l
 }  // namespace
 
 const char* toString(ThrustStrategy s) {
-  switch (s) {
-    case ThrustStrategy::RotateOnly: return "rotate";
-    case ThrustStrategy::KeepVertical: return "keep_vertical";
-    case ThrustStrategy::KeepDirection: return "keep_direction";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"rotate", "keep_vertical", "keep_direction"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == kThrustStrategyCount, "one name each");
+  return enumName(kNames, static_cast<int>(s));
 }
 
 Result ThrustSetpointParams::validate() const {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -43,6 +44,13 @@ inline float wrapPi(float a) {
     a += 2.f * kPi;
   }
   return a - kPi;
+}
+
+// The name of enumerator `value` from a table listing every enumerator in order (the library's
+// toString functions, which then need no switch); "unknown" outside the table.
+template <std::size_t N>
+constexpr const char* enumName(const char* const (&names)[N], int value) {
+  return value >= 0 && static_cast<std::size_t>(value) < N ? names[value] : "unknown";
 }
 
 inline float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }

@@ -26,7 +26,7 @@ struct RotorGeometry {
 
 struct AirframeGeometry {
   int count{0};
-  std::array<RotorGeometry, kMaxRotors> rotors{};
+  RotorGeometry rotors[kMaxRotors]{};  // (a built-in array: indexed by int rotor numbers)
 };
 
 // Checks a geometry: count in [1, kMaxRotors], finite values, non-zero axes, ct > 0, u_min in [0, 1),

@@ -75,7 +75,9 @@ constexpr bool rowValid(ParamType type, float def, float lo, float hi) {
 #include "fullact/parameters/ParamList.inc"
 #undef FULLACT_PARAM
 
-constexpr const ParamMeta& paramMeta(ParamId id) { return kParamMeta[static_cast<size_t>(id)]; }
+// Position of a parameter in kParamMeta and in the store's arrays (ids are dense from 0).
+constexpr size_t paramIndex(ParamId id) { return static_cast<size_t>(id); }
+constexpr const ParamMeta& paramMeta(ParamId id) { return kParamMeta[paramIndex(id)]; }
 
 // Finds a parameter by its exact name. Returns false (and leaves *id alone) when there is none.
 bool findParam(const char* name, ParamId* id);
@@ -111,7 +113,7 @@ class ParameterStore {
   // Incremented on every accepted change of any parameter: a module compares it with the value it
   // saw at its last update. The per-parameter counter tells which values changed.
   uint32_t generation() const { return generation_; }
-  uint32_t generation(ParamId id) const { return param_generation_[static_cast<size_t>(id)]; }
+  uint32_t generation(ParamId id) const { return param_generation_[paramIndex(id)]; }
 
   // C callback for code that reads parameters by name (e.g. the allocation's geometry loader):
   // ctx must point at a ParameterStore. Returns false if the name is unknown.

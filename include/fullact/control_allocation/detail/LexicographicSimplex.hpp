@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include <Eigen/Core>
@@ -53,6 +54,8 @@ class LexicographicSimplex {
   static constexpr int kMaxCols = kMaxStruct + kMaxRows;  // stored tableau columns
   static constexpr int kPricedVars = (kMaxVars + 3) / 4 * 4;  // pricing runs in four lanes
   enum class Status { Optimal, IterationLimit, Unbounded, BadInput };
+  // Array bounds are sizes; the counts above are ints because every index in the solver is.
+  static constexpr std::size_t dim(int n) { return static_cast<std::size_t>(n); }
 
   // Starts a new problem of `rows` rows, `structs` structural variables, `levels` objectives. All
   // coefficients, costs and weights are zero, bounds [0, 0], every x_j starts at its lower bound.
@@ -196,27 +199,27 @@ class LexicographicSimplex {
   bool has_start_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
-  S rc_[kPricedVars]{};  // reduced costs on the level being optimized (0 past kMaxVars)
-  S lo_v_[kMaxVars]{};  // bounds of every variable (elastic slacks: [0, inf))
-  S hi_v_[kMaxVars]{};
+  S rc_[dim(kPricedVars)]{};  // reduced costs on the level being optimized (0 past kMaxVars)
+  S lo_v_[dim(kMaxVars)]{};  // bounds of every variable (elastic slacks: [0, inf))
+  S hi_v_[dim(kMaxVars)]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
-  S basic_lo_[kMaxRows]{};  // bounds of the basic variables, by row
-  S basic_hi_[kMaxRows]{};
-  S limit_[kMaxRows]{};  // ratio test: the step at which each row's basic variable blocks
+  S basic_lo_[dim(kMaxRows)]{};  // bounds of the basic variables, by row
+  S basic_hi_[dim(kMaxRows)]{};
+  S limit_[dim(kMaxRows)]{};  // ratio test: the step at which each row's basic variable blocks
   Eigen::Matrix<S, kMaxVars, 1> value_;
-  int basis_[kMaxRows]{};
-  int row_[kMaxVars]{};  // row of each basic variable
-  bool basic_[kMaxVars]{};
-  S up_[kPricedVars]{};  // pricing multipliers by state (setRate), 0 unless a candidate
-  S inside_[kPricedVars]{};
-  int cost_var_[kMaxLevels][kMaxVars]{};  // per level, the variables with a non-zero cost
-  S cost_val_[kMaxLevels][kMaxVars]{};
-  int ncost_[kMaxLevels]{};
-  S cost_dense_[kMaxLevels][kMaxVars]{};  // costOf(l, j) for every variable (0 past the last)
+  int basis_[dim(kMaxRows)]{};
+  int row_[dim(kMaxVars)]{};  // row of each basic variable
+  bool basic_[dim(kMaxVars)]{};
+  S up_[dim(kPricedVars)]{};  // pricing multipliers by state (setRate), 0 unless a candidate
+  S inside_[dim(kPricedVars)]{};
+  int cost_var_[dim(kMaxLevels)][dim(kMaxVars)]{};  // per level, the variables with a non-zero cost
+  S cost_val_[dim(kMaxLevels)][dim(kMaxVars)]{};
+  int ncost_[dim(kMaxLevels)]{};
+  S cost_dense_[dim(kMaxLevels)][dim(kMaxVars)]{};  // costOf(l, j) for every variable (0 past the last)
   bool costs_changed_{true};  // cost_var_ must be rebuilt
   int level_{0};            // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
-  State state_[kMaxVars]{};
+  State state_[dim(kMaxVars)]{};
 };
 
 }  // namespace fullact
