@@ -15,6 +15,10 @@ function(fullact_add_test name)
   target_link_libraries(${name} PRIVATE ${modules} GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
   target_compile_options(${name} PRIVATE ${FULLACT_WARNINGS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # GoogleTest's TYPED_TEST_SUITE(Name, Types) leaves its variadic argument empty.
+    target_compile_options(${name} PRIVATE -Wno-gnu-zero-variadic-macro-arguments)
+  endif()
   target_compile_definitions(${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Discovered when ctest runs, not at link time: a build never runs a test binary.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60

@@ -262,6 +262,7 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   // By demand class: the first priority level the optimum cannot give in full (where the demand
   // saturates), the same statistics per method.
   int class_count[4] = {};
+  int direction_traded[3] = {};  // samples a baseline wins by bending the roll/pitch direction
   Stats by_class[3][4];
   while (samples < 10000) {
     ++tried;
@@ -289,6 +290,7 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
     }
     ++class_count[cut];
     std::array<double, 4> errors[3];
+    bool keeps_rp_direction[3] = {};  // achieved roll/pitch torque parallel to the demand's
     for (int m = 0; m < 3; ++m) {
       alloc.setMethod(methods[m]);
       const AllocationOutput o = alloc.allocate(torque, thrust);
@@ -305,6 +307,9 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
       stats[m].accel_max = std::max(stats[m].accel_max, accel_err.norm());
       by_class[m][cut].accel_sum += accel_err.norm();
       const double angle = angleDeg(d(0), d(1), w(0), w(1));
+      keeps_rp_direction[m] =
+          std::fabs(d(0) * w(1) - d(1) * w(0)) < 1e-5 * std::hypot(d(0), d(1)) &&
+          d(0) * w(0) + d(1) * w(1) >= 0.0;
       stats[m].rp_angle_sum += angle;
       stats[m].rp_angle_max = std::max(stats[m].rp_angle_max, angle);
       if (m == 0) {
@@ -334,14 +339,22 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
         }
       }
     }
-    // Per sample, ours is lexicographically no worse than either baseline: at the first priority
-    // class where they differ (beyond round-off), ours has the smaller error.
+    // Per sample, ours is lexicographically no worse than a baseline that keeps the roll/pitch
+    // direction: at the first priority class where they differ (beyond round-off), ours has the
+    // smaller error. A baseline that bends the direction solves a different problem and can come
+    // out closer in L1 on roll/pitch while ours sits exactly on the optimum (1 sample of these
+    // 10,000 under clang's draw order, none under gcc's; docs/allocation.md, "Quality
+    // requirement"): those are counted, and ours is then still held to the optimum above.
     for (int m = 1; m < 3; ++m) {
       for (int k = 0; k < 4; ++k) {
         const double a = errors[0][static_cast<size_t>(k)];
         const double b = errors[m][static_cast<size_t>(k)];
         if (std::fabs(a - b) > 1e-5) {
-          EXPECT_LT(a, b) << "sample " << samples << " method " << m << " class " << k;
+          if (keeps_rp_direction[m]) {
+            EXPECT_LT(a, b) << "sample " << samples << " method " << m << " class " << k;
+          } else if (!(a < b)) {
+            ++direction_traded[m];
+          }
           break;
         }
       }
@@ -379,6 +392,11 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
               "worst across: %.3g\n",
               worst_rp_perp, lateral_scaled, worst_lat_perp);
 
+  std::printf("samples a baseline wins on the first differing class by bending the roll/pitch "
+              "direction: pinv+clip %d, seq. desaturation %d\n",
+              direction_traded[1], direction_traded[2]);
+  // Rare, and only ever by the direction trade: a handful in 10,000 would mean the optimum got worse.
+  EXPECT_LE(direction_traded[1] + direction_traded[2], 5);
   std::printf("by demand class (first level the optimum cannot give in full): samples, mean "
               "ang.acc error rad/s2 and mean L1 error per axis class, per method\n");
   for (int c = 0; c < 4; ++c) {
