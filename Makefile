@@ -1,12 +1,13 @@
 MAKEFLAGS += --no-print-directory
 # FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
-# `make test` runs every test (release build, then an ASan/UBSan build), `make bench` the benchmarks.
+# `make test` runs every test (release build with gcc, then an ASan/UBSan build with clang, so both
+# compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources.
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
 CMAKE_GEN ?= -G "Unix Makefiles"
 
-.PHONY: all deps configure build test test-release test-asan bench sitl eval docs clean
+.PHONY: all deps configure build test test-release test-asan bench sitl eval docs format clean
 
 all: build
 
@@ -25,8 +26,8 @@ test-release: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 $(ASAN)/CMakeCache.txt:
-	@cmake -S . -B $(ASAN) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFULLACT_SANITIZE=ON \
-	  -DFULLACT_BUILD_BENCH=OFF >/dev/null
+	@CC=clang CXX=clang++ cmake -S . -B $(ASAN) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DFULLACT_SANITIZE=ON -DFULLACT_BUILD_BENCH=OFF >/dev/null
 
 test-asan: deps $(ASAN)/CMakeCache.txt
 	@cmake --build $(ASAN) -j$(JOBS)
@@ -43,6 +44,13 @@ sitl: build
 
 eval: build
 	@$(BUILD)/boards/eval/fullact_eval
+
+# Regenerates the generated reference docs (a ctest fails while they are stale).
+docs: build
+	@$(BUILD)/boards/common/fullact_param_docs docs/parameters.md
+
+format:
+	@cmake -DFIX=ON -DSOURCE_DIR=$(CURDIR) -P cmake/check_format.cmake
 
 clean:
 	rm -rf build out

@@ -54,3 +54,9 @@ add_test(NAME install_downstream_find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_downstream
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_downstream.cmake)
 set_tests_properties(install_downstream_find_package PROPERTIES LABELS "install;no_sanitize" TIMEOUT 300)
+
+# Every C++ file follows .clang-format (`make format` applies it). Also under the sanitizers' build:
+# it only runs clang-format.
+add_test(NAME format_check
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+set_tests_properties(format_check PROPERTIES LABELS "format")
