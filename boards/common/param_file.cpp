@@ -25,7 +25,7 @@ ParamFileResult loadParamString(ParameterStore& store, const std::string& text,
     if (err.name[0] != '\0') {
       msg << " (" << err.name << ")";
     }
-    out.message = msg.str();
+    out.error = msg.str();
   }
   return out;
 }

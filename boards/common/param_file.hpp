@@ -8,9 +8,9 @@
 
 namespace fullact::board {
 
-struct ParamFileResult {
+struct [[nodiscard]] ParamFileResult {
   bool ok{true};
-  std::string message;  // "path:line: problem (NAME)" on failure
+  std::string error;  // "path:line: problem (NAME)" on failure
   size_t applied{0};
 };
 

@@ -106,7 +106,7 @@ ParameterStore readAirframeParams(const std::string& path) {
   ParameterStore store;
   const board::ParamFileResult r = board::loadParamFile(store, path);
   if (!r.ok) {
-    fail(r.message);
+    fail(r.error);
   }
   return store;
 }

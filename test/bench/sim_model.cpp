@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 
 #include "fullact_sim/Simulator.hpp"
 
@@ -25,18 +26,23 @@ void run(benchmark::State& bench, Setup setup) {
   EnvironmentDesc env;
   env.ground.enabled = false;  // stays airborne however long the benchmark runs
   if (setup != Setup::Calm) {
-    env.wind.steady = Vec3(4.0, 2.0, 0.0);
+    env.wind.steady = Vec3d(4.0, 2.0, 0.0);
     env.wind.turbulence = DrydenTurbulence::lowAltitude(10.0, 8.0);
-    env.wind.gusts.push_back({1.0, 2.0, Vec3(0.0, 3.0, 0.0)});
+    env.wind.gusts.push_back({1.0, 2.0, Vec3d(0.0, 3.0, 0.0)});
   }
   if (setup == Setup::WallContact) {
     Wall w;
-    w.point = Vec3(0.6, 0.0, 0.0);  // the rod tip starts touching it
+    w.point = Vec3d(0.6, 0.0, 0.0);  // the rod tip starts touching it
     env.walls.push_back(w);
   }
-  Simulator sim(v, env, 1.0e-3);
+  Simulator sim;
+  std::string why;
+  if (!sim.init(v, env, 1.0e-3, why)) {
+    bench.SkipWithError(why.c_str());
+    return;
+  }
   State s;
-  s.position = Vec3(0.0, 0.0, -1000.0);
+  s.position = Vec3d(0.0, 0.0, -1000.0);
   sim.setState(s);
   const double u_h = hoverCommand(v);
   Commands u{};
@@ -44,7 +50,7 @@ void run(benchmark::State& bench, Setup setup) {
     u[static_cast<size_t>(i)] = u_h;
   }
   if (setup == Setup::WallContact) {
-    sim.setExternalWrench(Vec3(10.0, 0.0, 0.0), Vec3::Zero());
+    sim.setExternalWrench(Vec3d(10.0, 0.0, 0.0), Vec3d::Zero());
   }
   for (auto _ : bench) {
     sim.step(u);

@@ -22,7 +22,7 @@ inline ParamMap readParams(const std::string& file) {
   ParameterStore store;
   const board::ParamFileResult r = board::loadParamFile(store, path);
   if (!r.ok) {
-    throw std::runtime_error(r.message);
+    throw std::runtime_error(r.error);
   }
   ParamMap m;
   for (size_t i = 0; i < kParamCount; ++i) {

@@ -32,7 +32,7 @@ TEST(ParamFile, SaveLoadRoundTrip) {
   ASSERT_TRUE(saveParamFile(a, path).ok);
   ParameterStore b;
   const ParamFileResult r = loadParamFile(b, path);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.applied, kParamCount);
   for (size_t i = 0; i < kParamCount; ++i) {
     EXPECT_EQ(a.getFloat(static_cast<ParamId>(i)), b.getFloat(static_cast<ParamId>(i)))
@@ -50,8 +50,8 @@ TEST(ParamFile, ErrorNamesFileLineAndParameter) {
   ParameterStore p;
   const ParamFileResult r = loadParamFile(p, path);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find(path + ":3: value above maximum (MPC_XY_P)"), std::string::npos)
-      << r.message;
+  EXPECT_NE(r.error.find(path + ":3: value above maximum (MPC_XY_P)"), std::string::npos)
+      << r.error;
   EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_Z_P), 1.f);  // nothing applied
   std::remove(path.c_str());
 }
@@ -60,7 +60,7 @@ TEST(ParamFile, MissingFile) {
   ParameterStore p;
   const ParamFileResult r = loadParamFile(p, tempPath("does_not_exist.params"));
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("cannot open"), std::string::npos);
+  EXPECT_NE(r.error.find("cannot open"), std::string::npos);
 }
 
 TEST(ParameterDocs, ListsEveryParameter) {

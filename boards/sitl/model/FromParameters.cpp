@@ -25,21 +25,25 @@ struct Reader {
 
 }  // namespace
 
-std::string vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc* out) {
-  if (get == nullptr || out == nullptr) {
-    return "no parameter lookup or output given";
+bool vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc& out, std::string& why) {
+  if (get == nullptr) {
+    why = "no parameter lookup given";
+    return false;
   }
   Reader read{get, ctx, ""};
   const double count_f = read("CA_ROTOR_COUNT");
   const double rev_f = read("CA_R_REV");
   if (!read.missing.empty()) {
-    return "parameter " + read.missing + " missing";
+    why = "parameter " + read.missing + " missing";
+    return false;
   }
   if (!(count_f >= 1.0 && count_f <= kMaxRotors) || count_f != std::floor(count_f)) {
-    return "CA_ROTOR_COUNT must be an integer in 1.." + std::to_string(kMaxRotors);
+    why = "CA_ROTOR_COUNT must be an integer in 1.." + std::to_string(kMaxRotors);
+    return false;
   }
   if (!(rev_f >= 0.0 && rev_f < 4096.0) || rev_f != std::floor(rev_f)) {
-    return "CA_R_REV must be an integer bitmask of 12 bits";
+    why = "CA_R_REV must be an integer bitmask of 12 bits";
+    return false;
   }
   const int count = static_cast<int>(count_f);
   const unsigned rev = static_cast<unsigned>(rev_f);
@@ -58,15 +62,16 @@ std::string vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc* out) 
   const double w_max = read("SIH_W_MAX");
   v.drag_linear = read("SIH_KDV");
   v.drag_angular = read("SIH_KDW");
-  v.contact_point = Vec3(read("SIH_ROD_X"), read("SIH_ROD_Y"), read("SIH_ROD_Z"));
+  v.contact_point = Vec3d(read("SIH_ROD_X"), read("SIH_ROD_Y"), read("SIH_ROD_Z"));
   if (!(w_max > 0.0)) {
-    return "SIH_W_MAX must be positive";
+    why = "SIH_W_MAX must be positive";
+    return false;
   }
   for (int i = 0; i < count; ++i) {
     const std::string p = "CA_ROTOR" + std::to_string(i) + "_";
     RotorDesc r;
-    r.position = Vec3(read(p + "PX"), read(p + "PY"), read(p + "PZ"));
-    const Vec3 axis(read(p + "AX"), read(p + "AY"), read(p + "AZ"));
+    r.position = Vec3d(read(p + "PX"), read(p + "PY"), read(p + "PZ"));
+    const Vec3d axis(read(p + "AX"), read(p + "AY"), read(p + "AZ"));
     const double ct = read(p + "CT");
     r.km = read(p + "KM");
     const double u_min = read(p + "MIN");
@@ -74,10 +79,12 @@ std::string vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc* out) 
       break;
     }
     if (!axis.allFinite() || axis.norm() < 1e-9) {
-      return p + "AX/AY/AZ must be a non-zero axis";
+      why = p + "AX/AY/AZ must be a non-zero axis";
+      return false;
     }
     if (!(u_min >= 0.0 && u_min < 1.0)) {
-      return p + "MIN must lie in [0, 1)";
+      why = p + "MIN must lie in [0, 1)";
+      return false;
     }
     r.axis = axis.normalized();
     r.w_max = w_max;
@@ -89,14 +96,14 @@ std::string vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc* out) 
     v.rotors.push_back(r);
   }
   if (!read.missing.empty()) {
-    return "parameter " + read.missing + " missing";
+    why = "parameter " + read.missing + " missing";
+    return false;
   }
-  std::string err = checkVehicle(v);
-  if (!err.empty()) {
-    return err;
+  if (!checkVehicle(v, why)) {
+    return false;
   }
-  *out = v;
-  return "";
+  out = v;
+  return true;
 }
 
 }  // namespace fullact::sim

@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace fullact::sim {
 
@@ -17,7 +16,7 @@ constexpr uint64_t kNoiseStream = 1;
 constexpr double kFrictionSlip = 1.0e-3;  // m/s
 
 bool finite(double v) { return std::isfinite(v); }
-bool finite(const Vec3& v) { return v.allFinite(); }
+bool finite(const Vec3d& v) { return v.allFinite(); }
 
 // ESC: the commanded speed w_max sqrt(u) makes the steady thrust kf w^2 = CT u, the controller's
 // linear model. Any nonzero command spins at least at w_min; zero or garbage stops the rotor.
@@ -33,16 +32,16 @@ double commandedSpeed(const RotorDesc& r, double u) {
   return u < 0.0 ? -w : w;
 }
 
-double yawOf(const Quat& q) {
+double yawOf(const Quatd& q) {
   return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-State addScaled(const State& s, double h, const Vec3& dp, const Vec3& dv, const Eigen::Vector4d& dq,
-                const Vec3& dw) {
+State addScaled(const State& s, double h, const Vec3d& dp, const Vec3d& dv, const Eigen::Vector4d& dq,
+                const Vec3d& dw) {
   State r;
   r.position = s.position + h * dp;
   r.velocity = s.velocity + h * dv;
-  r.attitude = Quat(s.attitude.w() + h * dq(0), s.attitude.x() + h * dq(1),
+  r.attitude = Quatd(s.attitude.w() + h * dq(0), s.attitude.x() + h * dq(1),
                     s.attitude.y() + h * dq(2), s.attitude.z() + h * dq(3));
   r.rates = s.rates + h * dw;
   return r;
@@ -50,40 +49,48 @@ State addScaled(const State& s, double h, const Vec3& dp, const Vec3& dv, const 
 
 }  // namespace
 
-std::string Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& env, double dt) {
-  std::string err = checkVehicle(vehicle);
-  if (!err.empty()) {
-    return err;
+bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& env, double dt,
+                           std::string& why) {
+  if (!checkVehicle(vehicle, why)) {
+    return false;
   }
   if (!finite(dt) || dt <= 0.0 || dt > 0.02) {
-    return "time step must lie in (0, 0.02] s";
+    why = "time step must lie in (0, 0.02] s";
+    return false;
   }
   if (!finite(env.gravity)) {
-    return "gravity must be finite";
+    why = "gravity must be finite";
+    return false;
   }
   const DrydenTurbulence& t = env.wind.turbulence;
   if (!finite(env.wind.steady)) {
-    return "steady wind must be finite";
+    why = "steady wind must be finite";
+    return false;
   }
   if (!finite(t.sigma) || (t.sigma.array() < 0.0).any()) {
-    return "turbulence intensities must be finite and >= 0";
+    why = "turbulence intensities must be finite and >= 0";
+    return false;
   }
   if (!finite(t.length) || (t.length.array() <= 0.0).any()) {
-    return "turbulence scale lengths must be positive";
+    why = "turbulence scale lengths must be positive";
+    return false;
   }
   if (!finite(t.airspeed)) {
-    return "turbulence airspeed must be finite";
+    why = "turbulence airspeed must be finite";
+    return false;
   }
   for (size_t i = 0; i < env.wind.gusts.size(); ++i) {
     const Gust& g = env.wind.gusts[i];
     if (!finite(g.start) || !finite(g.duration) || g.duration <= 0.0 || !finite(g.peak)) {
-      return "gust " + std::to_string(i) + ": start, duration > 0 and peak must be finite";
+      why = "gust " + std::to_string(i) + ": start, duration > 0 and peak must be finite";
+      return false;
     }
   }
   if (!finite(env.ground.height)) {
-    return "ground height must be finite";
+    why = "ground height must be finite";
+    return false;
   }
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
   const double inv_meff = 1.0 / vehicle.mass +
                           vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
   for (size_t i = 0; i < env.walls.size(); ++i) {
@@ -91,51 +98,59 @@ std::string Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentD
     const std::string name = "wall " + std::to_string(i) + ": ";
     if (!finite(w.point) || !finite(w.normal) || std::fabs(w.normal.norm() - 1.0) > 1e-6 ||
         std::fabs(w.normal.z()) > 1e-9) {
-      return name + "needs a finite point and a horizontal unit normal";
+      why = name + "needs a finite point and a horizontal unit normal";
+      return false;
     }
     if (!finite(w.stiffness) || w.stiffness < 0.0 || !finite(w.damping) || w.damping < 0.0 ||
         !finite(w.friction) || w.friction < 0.0) {
-      return name + "stiffness, damping and friction must be >= 0";
+      why = name + "stiffness, damping and friction must be >= 0";
+      return false;
     }
     if (std::sqrt(w.stiffness * inv_meff) * dt > 1.0 || w.damping * inv_meff * dt > 1.0) {
-      return name + "too stiff or too damped for the time step (reduce k, c or dt)";
+      why = name + "too stiff or too damped for the time step (reduce k, c or dt)";
+      return false;
     }
   }
   for (size_t i = 0; i < env.wrenches.size(); ++i) {
     const WrenchInjection& w = env.wrenches[i];
     if (!finite(w.start) || !finite(w.end) || w.end < w.start || !finite(w.force) ||
         !finite(w.torque)) {
-      return "wrench " + std::to_string(i) + ": needs finite values and end >= start";
+      why = "wrench " + std::to_string(i) + ": needs finite values and end >= start";
+      return false;
     }
   }
   for (size_t i = 0; i < env.failures.size(); ++i) {
     const RotorFailure& f = env.failures[i];
     if (f.rotor < 0 || f.rotor >= static_cast<int>(vehicle.rotors.size()) || !finite(f.time) ||
         !finite(f.efficiency) || f.efficiency < 0.0 || f.efficiency > 1.0) {
-      return "failure " + std::to_string(i) + ": needs an existing rotor, finite time, efficiency in [0, 1]";
+      why = "failure " + std::to_string(i) + ": needs an existing rotor, finite time, efficiency in [0, 1]";
+      return false;
     }
   }
   const SensorNoise& n = env.noise;
   for (double s : {n.position, n.velocity, n.attitude, n.rate}) {
     if (!finite(s) || s < 0.0) {
-      return "sensor noise deviations must be finite and >= 0";
+      why = "sensor noise deviations must be finite and >= 0";
+      return false;
     }
   }
-  return "";
+  return true;
 }
 
-namespace {
-const VehicleDesc& validated(const VehicleDesc& v, const EnvironmentDesc& e, double dt) {
-  const std::string err = Simulator::checkSetup(v, e, dt);
-  if (!err.empty()) {
-    throw std::invalid_argument("fullact_sim: " + err);
+Simulator::Simulator() : Simulator(VehicleDesc{}, EnvironmentDesc{}, 1.0e-3) {}
+
+bool Simulator::init(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt,
+                     std::string& why) {
+  if (!checkSetup(vehicle, environment, dt, why)) {
+    return false;
   }
-  return v;
+  *this = Simulator(vehicle, environment, dt);
+  initialized_ = true;
+  return true;
 }
-}  // namespace
 
 Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt)
-    : vehicle_(validated(vehicle, environment, dt)),
+    : vehicle_(vehicle),
       env_(environment),
       dt_(dt),
       wind_(environment.wind, dt, deriveSeed(environment.seed, kTurbulenceStream)),
@@ -150,7 +165,7 @@ Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environm
   }
   inertia_inv_ = vehicle_.inertia.inverse();
   inv_mass_ = 1.0 / vehicle_.mass;
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(vehicle_.inertia, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle_.inertia, Eigen::EigenvaluesOnly);
   inv_meff_max_ = inv_mass_ + vehicle_.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
   State s;
   if (env_.ground.enabled) {
@@ -181,9 +196,9 @@ void Simulator::setRotorSpeeds(const std::array<double, kMaxRotors>& w) {
   }
 }
 
-void Simulator::setExternalWrench(const Vec3& force, const Vec3& torque) {
-  user_force_ = finite(force) ? force : Vec3::Zero();
-  user_torque_ = finite(torque) ? torque : Vec3::Zero();
+void Simulator::setExternalWrench(const Vec3d& force, const Vec3d& torque) {
+  user_force_ = finite(force) ? force : Vec3d::Zero();
+  user_torque_ = finite(torque) ? torque : Vec3d::Zero();
 }
 
 double Simulator::rotorThrust(int i) const {
@@ -199,7 +214,7 @@ void Simulator::updateFailures(double t) {
   }
 }
 
-void Simulator::externalWrench(double t, Vec3* force, Vec3* torque) const {
+void Simulator::externalWrench(double t, Vec3d* force, Vec3d* torque) const {
   *force = user_force_;
   *torque = user_torque_;
   for (const WrenchInjection& w : env_.wrenches) {
@@ -221,7 +236,7 @@ Simulator::BodyWrench Simulator::rotorWrench(const std::array<double, kMaxRotors
   return out;
 }
 
-void Simulator::wallContact(const State& s, const Mat3& rot, Vec3* force, Vec3* torque,
+void Simulator::wallContact(const State& s, const Mat3d& rot, Vec3d* force, Vec3d* torque,
                             ContactInfo* contact) const {
   force->setZero();
   torque->setZero();
@@ -231,9 +246,9 @@ void Simulator::wallContact(const State& s, const Mat3& rot, Vec3* force, Vec3* 
   if (env_.walls.empty()) {
     return;
   }
-  const Vec3& r_b = vehicle_.contact_point;
-  const Vec3 tip = s.position + rot * r_b;
-  const Vec3 tip_vel = s.velocity + rot * s.rates.cross(r_b);
+  const Vec3d& r_b = vehicle_.contact_point;
+  const Vec3d tip = s.position + rot * r_b;
+  const Vec3d tip_vel = s.velocity + rot * s.rates.cross(r_b);
   if (contact != nullptr) {
     contact->point = tip;
   }
@@ -247,10 +262,10 @@ void Simulator::wallContact(const State& s, const Mat3& rot, Vec3* force, Vec3* 
     const double vn = tip_vel.dot(w.normal);
     // The wall pushes but never pulls, even while the damper would (separating contact).
     const double normal = std::max(w.stiffness * depth - w.damping * vn, 0.0);
-    const Vec3 vt = tip_vel - vn * w.normal;
+    const Vec3d vt = tip_vel - vn * w.normal;
     const double slip = std::max(kFrictionSlip, w.friction * normal * dt_ * inv_meff_max_);
-    const Vec3 friction = (-w.friction * normal / std::max(vt.norm(), slip)) * vt;
-    const Vec3 f = normal * w.normal + friction;
+    const Vec3d friction = (-w.friction * normal / std::max(vt.norm(), slip)) * vt;
+    const Vec3d f = normal * w.normal + friction;
     *force += f;
     if (contact != nullptr) {
       if (!contact->in_contact) {
@@ -265,25 +280,25 @@ void Simulator::wallContact(const State& s, const Mat3& rot, Vec3* force, Vec3* 
   *torque = r_b.cross(rot.transpose() * *force);
 }
 
-Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors, const Vec3& wind,
-                                       const Vec3& ext_f, const Vec3& ext_t, Forces* forces,
+Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind,
+                                       const Vec3d& ext_f, const Vec3d& ext_t, Forces* forces,
                                        ContactInfo* contact) const {
   // RK4 stages carry a slightly non-unit quaternion; the rotation uses its normalised value.
-  const Mat3 rot = s.attitude.normalized().toRotationMatrix();
-  const Vec3 drag_f = -vehicle_.drag_linear * (s.velocity - wind);
-  const Vec3 drag_t = -vehicle_.drag_angular * s.rates;
-  Vec3 contact_f;
-  Vec3 contact_t;
+  const Mat3d rot = s.attitude.normalized().toRotationMatrix();
+  const Vec3d drag_f = -vehicle_.drag_linear * (s.velocity - wind);
+  const Vec3d drag_t = -vehicle_.drag_angular * s.rates;
+  Vec3d contact_f;
+  Vec3d contact_t;
   wallContact(s, rot, &contact_f, &contact_t, contact);
-  const Vec3 force = rot * rotors.force + drag_f + contact_f + ext_f;
-  const Vec3 torque = rotors.torque + drag_t + contact_t + ext_t;
+  const Vec3d force = rot * rotors.force + drag_f + contact_f + ext_f;
+  const Vec3d torque = rotors.torque + drag_t + contact_t + ext_t;
   Deriv d;
   d.dp = s.velocity;
-  d.dv = force * inv_mass_ + Vec3(0.0, 0.0, env_.gravity);
+  d.dv = force * inv_mass_ + Vec3d(0.0, 0.0, env_.gravity);
   d.dw = inertia_inv_ * (torque - s.rates.cross(vehicle_.inertia * s.rates));
   // q' = q (x) (0, w) / 2
-  const Quat& q = s.attitude;
-  const Vec3& w = s.rates;
+  const Quatd& q = s.attitude;
+  const Vec3d& w = s.rates;
   d.dq << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
       0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
       0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
@@ -309,8 +324,8 @@ Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors,
 Forces Simulator::evaluate(ContactInfo* contact) const {
   Forces f;
   ContactInfo c;
-  Vec3 ext_f;
-  Vec3 ext_t;
+  Vec3d ext_f;
+  Vec3d ext_t;
   externalWrench(time(), &ext_f, &ext_t);
   derivative(state_, rotorWrench(w_), wind_.velocity(time()), ext_f, ext_t, &f, &c);
   if (landed_ && f.acceleration.z() >= 0.0) {
@@ -332,11 +347,14 @@ void Simulator::land() {
   state_.velocity.setZero();
   state_.rates.setZero();
   // The landing gear levels the vehicle; it keeps its heading.
-  state_.attitude = Quat(Eigen::AngleAxisd(yawOf(state_.attitude), Vec3::UnitZ()));
+  state_.attitude = Quatd(Eigen::AngleAxisd(yawOf(state_.attitude), Vec3d::UnitZ()));
   landed_ = true;
 }
 
 void Simulator::step(const Commands& u) {
+  if (!initialized_) {
+    return;
+  }
   const double t = time();
   const double h = dt_;
   updateFailures(t);
@@ -356,11 +374,11 @@ void Simulator::step(const Commands& u) {
   const BodyWrench r0 = rotorWrench(w_);
   const BodyWrench r_half = rotorWrench(w_half);
   const BodyWrench r1 = rotorWrench(w_full);
-  const Vec3 wind0 = wind_.velocity(t);
-  const Vec3 wind_half = wind_.velocity(t + 0.5 * h);
-  const Vec3 wind1 = wind_.velocity(t + h);
-  Vec3 ext_f;
-  Vec3 ext_t;
+  const Vec3d wind0 = wind_.velocity(t);
+  const Vec3d wind_half = wind_.velocity(t + 0.5 * h);
+  const Vec3d wind1 = wind_.velocity(t + h);
+  Vec3d ext_f;
+  Vec3d ext_t;
   externalWrench(t, &ext_f, &ext_t);
 
   const Deriv k1 = derivative(state_, r0, wind0, ext_f, ext_t, &forces_, &contact_);
@@ -403,7 +421,7 @@ State Simulator::measuredState() {
     const double x = noise_rng_.next();
     const double y = noise_rng_.next();
     const double z = noise_rng_.next();
-    return Vec3(sigma * x, sigma * y, sigma * z);
+    return Vec3d(sigma * x, sigma * y, sigma * z);
   };
   if (n.position > 0.0) {
     m.position += noise3(n.position);
@@ -412,10 +430,10 @@ State Simulator::measuredState() {
     m.velocity += noise3(n.velocity);
   }
   if (n.attitude > 0.0) {
-    const Vec3 e = noise3(n.attitude);
+    const Vec3d e = noise3(n.attitude);
     const double angle = e.norm();
     if (angle > 0.0) {
-      m.attitude = (m.attitude * Quat(Eigen::AngleAxisd(angle, e / angle))).normalized();
+      m.attitude = (m.attitude * Quatd(Eigen::AngleAxisd(angle, e / angle))).normalized();
     }
   }
   if (n.rate > 0.0) {

@@ -43,8 +43,8 @@ DrydenTurbulence DrydenTurbulence::lowAltitude(double height, double wind20) {
   const double sigma_w = 0.1 * std::fabs(wind20);
   const double sigma_uv = sigma_w / std::pow(k, 0.4);
   const double l_uv = h_ft / std::pow(k, 1.2) * 0.3048;
-  d.sigma = Vec3(sigma_uv, sigma_uv, sigma_w);
-  d.length = Vec3(l_uv, l_uv, h_m);
+  d.sigma = Vec3d(sigma_uv, sigma_uv, sigma_w);
+  d.length = Vec3d(l_uv, l_uv, h_m);
   return d;
 }
 
@@ -79,7 +79,7 @@ Mat4 expm(const Mat4& m) {
 Wind::Wind(const WindDesc& desc, double dt, uint64_t seed) : desc_(desc), rng_(seed) {
   const DrydenTurbulence& t = desc_.turbulence;
   turbulent_ = t.sigma.allFinite() && (t.sigma.array() > 0.0).any();
-  const Vec3 steady_h(desc_.steady.x(), desc_.steady.y(), 0.0);
+  const Vec3d steady_h(desc_.steady.x(), desc_.steady.y(), 0.0);
   if (steady_h.norm() > 1e-9) {
     const double chi = std::atan2(steady_h.y(), steady_h.x());
     wind_to_ned_ << std::cos(chi), -std::sin(chi), 0.0, std::sin(chi), std::cos(chi), 0.0, 0.0, 0.0,
@@ -137,7 +137,7 @@ Wind::Wind(const WindDesc& desc, double dt, uint64_t seed) : desc_(desc), rng_(s
 
 void Wind::refreshBase() {
   if (turbulent_) {
-    turbulence_ = wind_to_ned_ * Vec3(u_state_, v_.c * v_.x, w_.c * w_.x);
+    turbulence_ = wind_to_ned_ * Vec3d(u_state_, v_.c * v_.x, w_.c * w_.x);
   }
   base_ = desc_.steady + turbulence_;
 }
@@ -157,16 +157,16 @@ void Wind::step() {
   refreshBase();
 }
 
-Vec3 Wind::gustVelocity(const Gust& gust, double t) {
+Vec3d Wind::gustVelocity(const Gust& gust, double t) {
   if (!(gust.duration > 0.0) || t < gust.start || t > gust.start + gust.duration) {
-    return Vec3::Zero();
+    return Vec3d::Zero();
   }
   const double phase = 2.0 * kPi * (t - gust.start) / gust.duration;
   return gust.peak * (0.5 * (1.0 - std::cos(phase)));
 }
 
-Vec3 Wind::gusts(double t) const {
-  Vec3 sum = Vec3::Zero();
+Vec3d Wind::gusts(double t) const {
+  Vec3d sum = Vec3d::Zero();
   for (const Gust& g : desc_.gusts) {
     sum += gustVelocity(g, t);
   }

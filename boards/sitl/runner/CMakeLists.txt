@@ -1,6 +1,12 @@
 # The SITL runner: lockstep flight of a scenario (library, so closed-loop tests fly exactly what the
-# executable flies) and the fullact_sitl command.
-add_library(fullact_sitl_runner STATIC SitlRunner.cpp)
+# executable flies; its rooms are listed in SitlRunner.hpp) and the fullact_sitl command.
+add_library(fullact_sitl_runner STATIC
+  ParameterLayers.cpp
+  SitlVehicle.cpp
+  Sequencer.cpp
+  SampleBuilder.cpp
+  RunWriter.cpp
+  SitlRunner.cpp)
 target_include_directories(fullact_sitl_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fullact_sitl_runner PUBLIC fullact::fullact fullact_sim fullact_sitl_log
                       fullact_sitl_scenario fullact_board_common)

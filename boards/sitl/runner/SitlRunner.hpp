@@ -1,28 +1,27 @@
 // fullact_sitl's engine: flies one scenario in lockstep (controller at its loop rates against
 // simulated time) and writes the CSV, the ULog and summary.json. A library so the closed-loop tests
 // fly the shipped scenarios exactly as the executable does.
+//
+// The rooms it is built from, each usable by another front end: ParameterLayers (where parameter
+// values come from), SitlVehicle (parameters, plant and controller of one flight), Sequencer (the
+// scenario's waypoints and timed events), SampleBuilder (one log tick), RunWriter (the files).
 #pragma once
 
-#include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "ParameterLayers.hpp"
+#include "SitlVehicle.hpp"
 #include "log/Summary.hpp"
 #include "scenario/Scenario.hpp"
 
 namespace fullact::sitl {
 
-struct RunOptions {
+struct RunOptions : SetupOptions {
   std::string out_dir;  // created if missing; empty: no files written (tests)
-  // --set NAME=VALUE, applied after the airframe file, the scenario's parameters and the variant.
-  std::vector<std::pair<std::string, double>> overrides;
-  std::optional<uint64_t> seed;  // replaces the scenario's seed
-  bool realtime{false};          // pace simulated time to the wall clock
-  bool progress{false};          // progress lines on stderr for long runs
-  std::string default_airframe;  // used when the scenario names none
+  bool realtime{false};  // pace simulated time to the wall clock
+  bool progress{false};  // progress lines on stderr for long runs
   // Called with every logged sample (closed-loop tests assert on the time series).
   std::function<void(const LogSample&)> on_sample;
 };
@@ -35,15 +34,9 @@ struct RunResult {
   std::vector<std::string> files;  // what was written
 };
 
-// Flies `scenario`, with `variant` (one of scenario.variants, or nullptr) applied after its
-// parameters. Never throws; a refused parameter, airframe or setup ends the run before flight.
+// Flies `scenario` for its duration_s, with `variant` (one of scenario.variants, or nullptr)
+// applied after its parameters. A refused parameter, airframe or setup ends the run before flight.
 RunResult runScenario(const Scenario& scenario, const ScenarioVariant* variant,
                       const RunOptions& options);
-
-// Parses "NAME=VALUE" as given to --set; false with `why` when malformed or NAME is unknown.
-bool parseOverride(const std::string& text, std::pair<std::string, double>& out, std::string& why);
-
-// The loader hook that checks scenario parameter names and ranges against the parameter table.
-ScenarioLoadOptions scenarioLoadOptions(const std::string& repo_root);
 
 }  // namespace fullact::sitl

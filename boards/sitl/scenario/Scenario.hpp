@@ -3,7 +3,7 @@
 // the line and the key path, e.g. "wall.yaml:14: walls[0].normal: must not be the zero vector".
 //
 // Units: metres, seconds, newtons, NED frame; angles in degrees in the file (as PX4's user-facing
-// parameters) and in the *_deg fields here. The runner converts to radians.
+// parameters) and in the *_deg fields here. The runner converts to radians with degToRad.
 #pragma once
 
 #include <array>
@@ -17,6 +17,9 @@
 namespace fullact::sitl {
 
 using ScenarioVec3 = std::array<double, 3>;
+
+// Degrees of the *_deg fields to radians, in double (the model's precision).
+constexpr double degToRad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
 struct ScenarioWaypoint {
   ScenarioVec3 position{};  // m, NED

@@ -35,7 +35,7 @@ inline double hoverCommand(const VehicleDesc& v, double g = kGravity) {
 }
 
 // Puts the simulator in the air at `position` with every rotor spinning at the steady speed of u.
-inline void startAt(Simulator& sim, const Vec3& position, double u) {
+inline void startAt(Simulator& sim, const Vec3d& position, double u) {
   State s;
   s.position = position;
   sim.setState(s);

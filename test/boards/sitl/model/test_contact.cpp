@@ -8,7 +8,9 @@ using namespace simtest;
 TEST(SimGround, RestsOnTheGroundLiftsOffAndLands) {
   const VehicleDesc v = paperHexarotor();
   EnvironmentDesc env;  // ground at z = 0
-  Simulator sim(v, env);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
   EXPECT_TRUE(sim.landed());
   const double u_idle = v.rotors[0].minCommand();
   for (int k = 0; k < 2000; ++k) {
@@ -66,26 +68,30 @@ TEST(SimGround, RestsOnTheGroundLiftsOffAndLands) {
 
 TEST(SimGround, TouchdownLevelsAndKeepsHeading) {
   EnvironmentDesc env;
-  Simulator sim(paperHexarotor(), env);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(paperHexarotor(), env, 1e-3, why)) << why;
   State s;
-  s.position = Vec3(3.0, 4.0, -0.05);
-  s.velocity = Vec3(0.5, 0.0, 1.0);
-  s.attitude = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3::UnitX()));
-  s.rates = Vec3(0.2, 0.0, 0.0);
+  s.position = Vec3d(3.0, 4.0, -0.05);
+  s.velocity = Vec3d(0.5, 0.0, 1.0);
+  s.attitude = Quatd(Eigen::AngleAxisd(1.0, Vec3d::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3d::UnitX()));
+  s.rates = Vec3d(0.2, 0.0, 0.0);
   sim.setState(s);
   EXPECT_FALSE(sim.landed());
   for (int k = 0; k < 200; ++k) {
     sim.step(Commands{});
   }
   ASSERT_TRUE(sim.landed());
-  const Mat3 r = sim.state().attitude.toRotationMatrix();
+  const Mat3d r = sim.state().attitude.toRotationMatrix();
   EXPECT_NEAR(r(2, 2), 1.0, 1e-12);  // level
   EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 1.0, 0.05);
   EXPECT_GT(sim.touchdownSpeed(), 1.0);
 }
 
 TEST(SimGround, DisabledGroundLetsTheBodyFallThrough) {
-  Simulator sim(paperHexarotor(), emptySky());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(paperHexarotor(), emptySky(), 1e-3, why)) << why;
   EXPECT_FALSE(sim.landed());
   for (int k = 0; k < 1000; ++k) {
     sim.step(Commands{});
@@ -100,8 +106,8 @@ namespace {
 EnvironmentDesc wallAhead() {
   EnvironmentDesc env = emptySky();
   Wall w;
-  w.point = Vec3(1.0, 0.0, 0.0);
-  w.normal = Vec3(-1.0, 0.0, 0.0);
+  w.point = Vec3d(1.0, 0.0, 0.0);
+  w.normal = Vec3d(-1.0, 0.0, 0.0);
   w.stiffness = 5000.0;
   w.damping = 50.0;
   w.friction = 0.3;
@@ -111,9 +117,9 @@ EnvironmentDesc wallAhead() {
 
 // Pushing on a rod is unstable in attitude (the contact force turns the body further), so the tests
 // hold the attitude with a stiff PD torque, standing in for the controller, plus a feed-forward.
-void stepHolding(Simulator& sim, double u, const Vec3& force, const Vec3& torque_ff) {
+void stepHolding(Simulator& sim, double u, const Vec3d& force, const Vec3d& torque_ff) {
   const Eigen::AngleAxisd err(sim.state().attitude);
-  const Vec3 torque = torque_ff - 20.0 * err.angle() * err.axis() - 4.0 * sim.state().rates;
+  const Vec3d torque = torque_ff - 20.0 * err.angle() * err.axis() - 4.0 * sim.state().rates;
   sim.setExternalWrench(force, torque);
   sim.step(uniform(u, sim.rotorCount()));
 }
@@ -122,10 +128,12 @@ void stepHolding(Simulator& sim, double u, const Vec3& force, const Vec3& torque
 
 TEST(SimWall, NormalForceAndFrictionDirections) {
   const VehicleDesc v = paperHexarotor();
-  Simulator sim(v, wallAhead());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, wallAhead(), 1e-3, why)) << why;
   State s;
-  s.position = Vec3(0.402, 0.0, -5.0);  // tip 2 mm into the wall
-  s.velocity = Vec3(0.0, 0.5, 0.0);     // sliding along +y
+  s.position = Vec3d(0.402, 0.0, -5.0);  // tip 2 mm into the wall
+  s.velocity = Vec3d(0.0, 0.5, 0.0);     // sliding along +y
   sim.setState(s);
   ContactInfo c;
   const Forces f = sim.evaluate(&c);
@@ -133,25 +141,25 @@ TEST(SimWall, NormalForceAndFrictionDirections) {
   EXPECT_EQ(c.wall, 0);
   EXPECT_NEAR(c.penetration, 0.002, 1e-12);
   EXPECT_NEAR(c.normal_force, 10.0, 1e-9);
-  EXPECT_LT((f.contact_force - Vec3(-10.0, -3.0, 0.0)).norm(), 1e-9);
-  EXPECT_LT((c.friction_force - Vec3(0.0, -3.0, 0.0)).norm(), 1e-9);
+  EXPECT_LT((f.contact_force - Vec3d(-10.0, -3.0, 0.0)).norm(), 1e-9);
+  EXPECT_LT((c.friction_force - Vec3d(0.0, -3.0, 0.0)).norm(), 1e-9);
   // Applied at the rod tip (0.6, 0, 0): r x F = (0, 0, 0.6 * -3).
-  EXPECT_LT((f.contact_torque - Vec3(0.0, 0.0, -1.8)).norm(), 1e-9);
+  EXPECT_LT((f.contact_torque - Vec3d(0.0, 0.0, -1.8)).norm(), 1e-9);
 
   // A yaw rate moves the tip along +y too: friction opposes the tip's motion, not the centre's.
   s.velocity.setZero();
-  s.rates = Vec3(0.0, 0.0, 1.0);
+  s.rates = Vec3d(0.0, 0.0, 1.0);
   sim.setState(s);
   sim.evaluate(&c);
   EXPECT_LT(c.friction_force.y(), -2.9);
 
   // Moving into the wall adds damping; moving out fast never pulls.
   s.rates.setZero();
-  s.velocity = Vec3(0.1, 0.0, 0.0);
+  s.velocity = Vec3d(0.1, 0.0, 0.0);
   sim.setState(s);
   sim.evaluate(&c);
   EXPECT_NEAR(c.normal_force, 10.0 + 50.0 * 0.1, 1e-9);
-  s.velocity = Vec3(-1.0, 0.0, 0.0);
+  s.velocity = Vec3d(-1.0, 0.0, 0.0);
   sim.setState(s);
   const Forces out = sim.evaluate(&c);
   EXPECT_EQ(c.normal_force, 0.0);
@@ -168,14 +176,16 @@ TEST(SimWall, NormalForceAndFrictionDirections) {
 TEST(SimWall, PushedIntoTheWallSettlesAtSpringDeflection) {
   const VehicleDesc v = paperHexarotor();
   const EnvironmentDesc env = wallAhead();
-  Simulator sim(v, env);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
   const double u_h = hoverCommand(v);
-  startAt(sim, Vec3(0.0, 0.0, -5.0), u_h);
+  startAt(sim, Vec3d(0.0, 0.0, -5.0), u_h);
   const double push = 20.0;
   double deepest = 0.0;
   double impact_speed = 0.0;
   for (int k = 0; k < 20000; ++k) {
-    stepHolding(sim, u_h, Vec3(push, 0.0, 0.0), Vec3::Zero());
+    stepHolding(sim, u_h, Vec3d(push, 0.0, 0.0), Vec3d::Zero());
     if (!sim.contact().in_contact) {
       impact_speed = std::max(impact_speed, sim.state().velocity.x());
     }
@@ -190,25 +200,27 @@ TEST(SimWall, PushedIntoTheWallSettlesAtSpringDeflection) {
   EXPECT_GT(impact_speed, 0.5);
   EXPECT_LE(deepest, bound * 1.01);
   // Rod through the centre of mass along the normal: no torque, attitude undisturbed.
-  EXPECT_LT(sim.state().attitude.angularDistance(Quat::Identity()), 1e-6);
+  EXPECT_LT(sim.state().attitude.angularDistance(Quatd::Identity()), 1e-6);
   EXPECT_LT(sim.contact().friction_force.norm(), 1e-6);
 }
 
 TEST(SimWall, FrictionHoldsAgainstSmallSidewaysForceAndSlidesUnderLargeOne) {
   const VehicleDesc v = paperHexarotor();
-  Simulator sim(v, wallAhead());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, wallAhead(), 1e-3, why)) << why;
   const double u_h = hoverCommand(v);
-  startAt(sim, Vec3(0.0, 0.0, -5.0), u_h);
+  startAt(sim, Vec3d(0.0, 0.0, -5.0), u_h);
   // 30 N into the wall: friction up to 9 N. 3 N sideways is held (creep only), 15 N slides. The
   // friction acts at the rod tip, 0.6 m ahead: the feed-forward yaw torque balances it.
   for (int k = 0; k < 5000; ++k) {
-    stepHolding(sim, u_h, Vec3(30.0, 3.0, 0.0), Vec3(0.0, 0.0, 0.6 * 3.0));
+    stepHolding(sim, u_h, Vec3d(30.0, 3.0, 0.0), Vec3d(0.0, 0.0, 0.6 * 3.0));
   }
   ASSERT_TRUE(sim.contact().in_contact);
   EXPECT_LT(std::fabs(sim.state().velocity.y()), 0.01);
   EXPECT_NEAR(sim.contact().friction_force.y(), -3.0, 0.6);
   for (int k = 0; k < 2000; ++k) {
-    stepHolding(sim, u_h, Vec3(30.0, 15.0, 0.0), Vec3(0.0, 0.0, 0.6 * 0.3 * 30.0));
+    stepHolding(sim, u_h, Vec3d(30.0, 15.0, 0.0), Vec3d(0.0, 0.0, 0.6 * 0.3 * 30.0));
   }
   EXPECT_GT(sim.state().velocity.y(), 0.5);
   EXPECT_NEAR(sim.contact().friction_force.y(), -0.3 * sim.contact().normal_force, 0.05);

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
-#include <stdexcept>
+#include <string>
 
 #include "sim_test_util.hpp"
 
@@ -11,8 +11,8 @@ using namespace simtest;
 namespace {
 
 // A body whose inertia has distinct principal moments and principal axes off the body axes.
-Mat3 skewInertia() {
-  Mat3 j;
+Mat3d skewInertia() {
+  Mat3d j;
   j << 0.20, 0.01, -0.02, 0.01, 0.30, 0.015, -0.02, 0.015, 0.40;
   return j;
 }
@@ -22,8 +22,10 @@ Mat3 skewInertia() {
 TEST(SimDynamics, FreeFallMatchesHalfGTSquared) {
   VehicleDesc v = paperHexarotor();
   v.drag_linear = 0.0;
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(1.0, -2.0, -200.0), 0.0);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(1.0, -2.0, -200.0), 0.0);
   const Commands off{};
   for (int k = 0; k < 5000; ++k) {
     sim.step(off);
@@ -41,8 +43,10 @@ TEST(SimDynamics, FreeFallMatchesHalfGTSquared) {
 TEST(SimDynamics, FallWithLinearDragApproachesTerminalVelocity) {
   VehicleDesc v = paperHexarotor();
   v.drag_linear = 2.0;
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(0.0, 0.0, -500.0), 0.0);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -500.0), 0.0);
   for (int k = 0; k < 4000; ++k) {
     sim.step(Commands{});
   }
@@ -56,15 +60,17 @@ TEST(SimDynamics, PaperHexarotorHoversAtAnalyticCommand) {
   const VehicleDesc v = paperHexarotor();
   const double u_h = hoverCommand(v);
   EXPECT_NEAR(u_h, 0.53165, 1e-4);  // m g / 137.0 N
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(0.0, 0.0, -10.0), u_h);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -10.0), u_h);
   for (int k = 0; k < 10000; ++k) {
     sim.step(uniform(u_h, 6));
   }
-  EXPECT_LT((sim.state().position - Vec3(0.0, 0.0, -10.0)).norm(), 1e-6);
+  EXPECT_LT((sim.state().position - Vec3d(0.0, 0.0, -10.0)).norm(), 1e-6);
   EXPECT_LT(sim.state().velocity.norm(), 1e-6);
   EXPECT_LT(sim.state().rates.norm(), 1e-9);
-  EXPECT_LT(sim.state().attitude.angularDistance(Quat::Identity()), 1e-9);
+  EXPECT_LT(sim.state().attitude.angularDistance(Quatd::Identity()), 1e-9);
   const double per_rotor = v.mass * kGravity / (6.0 * std::cos(30.0 * kPi / 180.0));
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(sim.rotorThrust(i), 14.0, 0.05);
@@ -88,11 +94,13 @@ TEST(SimDynamics, PureTorqueGivesInverseInertiaTimesTorque) {
   VehicleDesc v = paperHexarotor();
   v.inertia = skewInertia();
   v.drag_angular = 0.0;
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(0.0, 0.0, -50.0), 0.0);
-  const Vec3 tau(0.3, -0.2, 0.1);
-  sim.setExternalWrench(Vec3::Zero(), tau);
-  const Vec3 alpha = v.inertia.inverse() * tau;
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -50.0), 0.0);
+  const Vec3d tau(0.3, -0.2, 0.1);
+  sim.setExternalWrench(Vec3d::Zero(), tau);
+  const Vec3d alpha = v.inertia.inverse() * tau;
   EXPECT_LT((sim.evaluate().angular_acceleration - alpha).norm(), 1e-12);
   sim.step(Commands{});
   EXPECT_LT((sim.forces().angular_acceleration - alpha).norm(), 1e-12);
@@ -106,16 +114,18 @@ TEST(SimDynamics, TorqueFreeRotationConservesEnergyAndMomentum) {
   v.inertia = skewInertia();
   v.drag_angular = 0.0;
   v.drag_linear = 0.0;
-  Simulator sim(v, emptySky());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
   State s;
-  s.position = Vec3(0.0, 0.0, -1000.0);
-  s.rates = Vec3(1.0, -0.5, 2.0);
-  s.attitude = Quat(Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, 3.0).normalized()));
+  s.position = Vec3d(0.0, 0.0, -1000.0);
+  s.rates = Vec3d(1.0, -0.5, 2.0);
+  s.attitude = Quatd(Eigen::AngleAxisd(0.7, Vec3d(1.0, 2.0, 3.0).normalized()));
   sim.setState(s);
   auto energy = [&] { return 0.5 * sim.state().rates.dot(v.inertia * sim.state().rates); };
-  auto momentum = [&] { return Vec3(sim.state().attitude * (v.inertia * sim.state().rates)); };
+  auto momentum = [&] { return Vec3d(sim.state().attitude * (v.inertia * sim.state().rates)); };
   const double e0 = energy();
-  const Vec3 l0 = momentum();
+  const Vec3d l0 = momentum();
   double worst_e = 0.0;
   double worst_l = 0.0;
   for (int k = 0; k < 10000; ++k) {
@@ -136,8 +146,10 @@ TEST(SimDynamics, MotorFirstOrderResponseUpAndDown) {
     r.tau_up = 0.01;
     r.tau_down = 0.03;
   }
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(0.0, 0.0, -100.0), 0.0);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -100.0), 0.0);
   const double w_max = v.rotors[0].w_max;
   for (int k = 0; k < 10; ++k) {  // one tau_up
     sim.step(uniform(1.0, 6));
@@ -159,8 +171,10 @@ TEST(SimDynamics, EscLinearisesThrustAndHandlesBadCommands) {
   VehicleDesc v = paperHexarotor();
   v.rotors[1].bidirectional = true;
   v.rotors[1].w_min = 0.0;
-  Simulator sim(v, emptySky());
-  startAt(sim, Vec3(0.0, 0.0, -1000.0), 0.0);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -1000.0), 0.0);
   const double ct = v.rotors[0].maxThrust();
   const double u_min = v.rotors[0].minCommand();
   EXPECT_NEAR(u_min, 0.0225, 1e-12);
@@ -192,13 +206,15 @@ TEST(SimDynamics, RotorWrenchMatchesControllerEffectivenessColumns) {
   // Property: at steady speeds the plant's wrench is sum u_i (ct a_i, ct (p_i x a_i) - ct km_i a_i),
   // the controller's effectiveness (PX4 ActuatorEffectivenessRotors semantics), including the yaw sign.
   const VehicleDesc v = paperHexarotor();
-  Simulator sim(v, emptySky());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
   std::mt19937_64 gen(42);
   std::uniform_real_distribution<double> dist(v.rotors[0].minCommand(), 1.0);
   for (int trial = 0; trial < 2000; ++trial) {
     std::array<double, kMaxRotors> w{};
-    Vec3 f = Vec3::Zero();
-    Vec3 m = Vec3::Zero();
+    Vec3d f = Vec3d::Zero();
+    Vec3d m = Vec3d::Zero();
     for (size_t i = 0; i < v.rotors.size(); ++i) {
       const RotorDesc& r = v.rotors[i];
       const double u = dist(gen);
@@ -222,7 +238,9 @@ TEST(SimDynamics, CounterClockwiseRotorYawsTheBodyPositive) {
   r.km = 0.05;  // CCW seen from above
   r.w_max = 1000.0;
   v.rotors.push_back(r);
-  Simulator sim(v, emptySky());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, emptySky(), 1e-3, why)) << why;
   sim.setRotorSpeeds({1000.0});
   const Forces f = sim.evaluate();
   EXPECT_NEAR(f.rotor_force.z(), -10.0, 1e-12);
@@ -235,9 +253,11 @@ TEST(SimDynamics, RotorFailureRemovesThrustFromItsTime) {
   EnvironmentDesc env = emptySky();
   env.failures.push_back({2, 0.5, 0.0});
   env.failures.push_back({4, 0.5, 0.5});
-  Simulator sim(v, env);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
   const double u_h = hoverCommand(v);
-  startAt(sim, Vec3(0.0, 0.0, -20.0), u_h);
+  startAt(sim, Vec3d(0.0, 0.0, -20.0), u_h);
   for (int k = 0; k < 500; ++k) {
     sim.step(uniform(u_h, 6));
   }
@@ -255,12 +275,19 @@ TEST(SimDynamics, RotorFailureRemovesThrustFromItsTime) {
 TEST(SimDynamics, RefusesInvalidDescriptionsWithAClearMessage) {
   const VehicleDesc good = paperHexarotor();
   const EnvironmentDesc env;
-  EXPECT_EQ(Simulator::checkSetup(good, env, 1e-3), "");
+  std::string why;
+  EXPECT_TRUE(Simulator::checkSetup(good, env, 1e-3, why)) << why;
 
   auto expectError = [&](VehicleDesc v, EnvironmentDesc e, double dt, const std::string& part) {
-    const std::string err = Simulator::checkSetup(v, e, dt);
+    std::string err;
+    EXPECT_FALSE(Simulator::checkSetup(v, e, dt, err));
     EXPECT_NE(err.find(part), std::string::npos) << "got: " << err;
-    EXPECT_THROW(Simulator(v, e, dt), std::invalid_argument);
+    // init refuses the same setup with the same message and stays uninitialized.
+    Simulator sim;
+    std::string init_err;
+    EXPECT_FALSE(sim.init(v, e, dt, init_err));
+    EXPECT_EQ(init_err, err);
+    EXPECT_FALSE(sim.initialized());
   };
   VehicleDesc v = good;
   v.mass = 0.0;
@@ -272,13 +299,13 @@ TEST(SimDynamics, RefusesInvalidDescriptionsWithAClearMessage) {
   v.inertia(0, 0) = -1.0;
   expectError(v, env, 1e-3, "positive definite");
   v = good;
-  v.inertia = Vec3(1.0, 1.0, 5.0).asDiagonal();
+  v.inertia = Vec3d(1.0, 1.0, 5.0).asDiagonal();
   expectError(v, env, 1e-3, "triangle");
   v = good;
   v.inertia(0, 1) = 0.01;
   expectError(v, env, 1e-3, "symmetric");
   v = good;
-  v.rotors[3].axis = Vec3(0.0, 0.0, -2.0);
+  v.rotors[3].axis = Vec3d(0.0, 0.0, -2.0);
   expectError(v, env, 1e-3, "rotor 3: axis");
   v = good;
   v.rotors[0].w_min = 2.0 * v.rotors[0].w_max;
@@ -297,16 +324,16 @@ TEST(SimDynamics, RefusesInvalidDescriptionsWithAClearMessage) {
   expectError(good, e, 1e-3, "failure 0");
   e = env;
   e.walls.push_back(Wall{});
-  e.walls[0].normal = Vec3(-1.0, 0.0, 1.0).normalized();
+  e.walls[0].normal = Vec3d(-1.0, 0.0, 1.0).normalized();
   expectError(good, e, 1e-3, "wall 0");
-  e.walls[0].normal = Vec3(-1.0, 0.0, 0.0);
+  e.walls[0].normal = Vec3d(-1.0, 0.0, 0.0);
   e.walls[0].stiffness = 1e8;
   expectError(good, e, 1e-3, "too stiff");
   e = env;
   e.wind.turbulence.length.x() = 0.0;
   expectError(good, e, 1e-3, "scale lengths");
   e = env;
-  e.wind.gusts.push_back({1.0, 0.0, Vec3(1.0, 0.0, 0.0)});
+  e.wind.gusts.push_back({1.0, 0.0, Vec3d(1.0, 0.0, 0.0)});
   expectError(good, e, 1e-3, "gust 0");
   e = env;
   e.noise.rate = -1.0;
@@ -314,9 +341,11 @@ TEST(SimDynamics, RefusesInvalidDescriptionsWithAClearMessage) {
 }
 
 TEST(SimDynamics, NonFiniteStateInputsAreSanitised) {
-  Simulator sim(paperHexarotor(), emptySky());
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(paperHexarotor(), emptySky(), 1e-3, why)) << why;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  sim.setExternalWrench(Vec3(nan, 0.0, 0.0), Vec3(0.0, nan, 0.0));
+  sim.setExternalWrench(Vec3d(nan, 0.0, 0.0), Vec3d(0.0, nan, 0.0));
   std::array<double, kMaxRotors> w{};
   w.fill(nan);
   w[1] = 1e9;
@@ -326,4 +355,32 @@ TEST(SimDynamics, NonFiniteStateInputsAreSanitised) {
   sim.step(Commands{});
   EXPECT_TRUE(sim.state().position.allFinite());
   EXPECT_TRUE(sim.forces().external_force.isZero());
+}
+
+TEST(SimDynamics, StepsOnlyOnceInitializedAndARefusedInitKeepsTheSetup) {
+  Simulator sim;
+  EXPECT_FALSE(sim.initialized());
+  sim.step(uniform(1.0, 6));
+  EXPECT_EQ(sim.steps(), 0u);
+  EXPECT_EQ(sim.time(), 0.0);
+
+  std::string why;
+  ASSERT_TRUE(sim.init(paperHexarotor(), emptySky(), 2e-3, why)) << why;
+  EXPECT_TRUE(sim.initialized());
+  EXPECT_EQ(sim.rotorCount(), 6);
+  sim.step(Commands{});
+  EXPECT_EQ(sim.steps(), 1u);
+  EXPECT_DOUBLE_EQ(sim.time(), 2e-3);
+
+  // A refused setup leaves the running simulation exactly as it was.
+  const State before = sim.state();
+  VehicleDesc bad = paperHexarotor();
+  bad.mass = -1.0;
+  EXPECT_FALSE(sim.init(bad, emptySky(), 1e-3, why));
+  EXPECT_NE(why.find("mass"), std::string::npos) << why;
+  EXPECT_TRUE(sim.initialized());
+  EXPECT_EQ(sim.steps(), 1u);
+  EXPECT_DOUBLE_EQ(sim.dt(), 2e-3);
+  EXPECT_EQ(sim.state().position, before.position);
+  EXPECT_EQ(sim.vehicle().mass, paperHexarotor().mass);
 }

@@ -9,7 +9,7 @@
 using namespace simtest;
 
 TEST(SimWind, OneMinusCosineGustShape) {
-  const Gust g{2.0, 4.0, Vec3(6.0, -2.0, 1.0)};
+  const Gust g{2.0, 4.0, Vec3d(6.0, -2.0, 1.0)};
   EXPECT_TRUE(Wind::gustVelocity(g, 1.999).isZero());
   EXPECT_TRUE(Wind::gustVelocity(g, 2.0).isZero());
   EXPECT_LT((Wind::gustVelocity(g, 3.0) - 0.5 * g.peak).norm(), 1e-12);
@@ -19,8 +19,8 @@ TEST(SimWind, OneMinusCosineGustShape) {
   EXPECT_TRUE(Wind::gustVelocity(g, 6.001).isZero());
   // Symmetric about the middle and never above the peak.
   for (double s = 0.0; s <= 2.0; s += 0.01) {
-    const Vec3 a = Wind::gustVelocity(g, 4.0 - s);
-    const Vec3 b = Wind::gustVelocity(g, 4.0 + s);
+    const Vec3d a = Wind::gustVelocity(g, 4.0 - s);
+    const Vec3d b = Wind::gustVelocity(g, 4.0 + s);
     ASSERT_LT((a - b).norm(), 1e-12);
     ASSERT_LE(a.norm(), g.peak.norm() + 1e-12);
   }
@@ -29,17 +29,19 @@ TEST(SimWind, OneMinusCosineGustShape) {
 TEST(SimWind, GustPushesTheVehicleThroughDrag) {
   VehicleDesc v = paperHexarotor();
   EnvironmentDesc env = emptySky();
-  env.wind.steady = Vec3(0.0, 2.0, 0.0);
-  env.wind.gusts.push_back({1.0, 2.0, Vec3(4.0, 0.0, 0.0)});
-  Simulator sim(v, env);
-  startAt(sim, Vec3(0.0, 0.0, -10.0), hoverCommand(v));
+  env.wind.steady = Vec3d(0.0, 2.0, 0.0);
+  env.wind.gusts.push_back({1.0, 2.0, Vec3d(4.0, 0.0, 0.0)});
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -10.0), hoverCommand(v));
   for (int k = 0; k < 2000; ++k) {
     sim.step(uniform(hoverCommand(v), 6));
   }
   EXPECT_NEAR(sim.time(), 2.0, 1e-12);
   // At the start of the last step (t = 1.999) the gust is at its peak.
-  const Vec3 wind = sim.forces().wind;
-  EXPECT_LT((wind - Vec3(4.0, 2.0, 0.0)).norm(), 1e-3);
+  const Vec3d wind = sim.forces().wind;
+  EXPECT_LT((wind - Vec3d(4.0, 2.0, 0.0)).norm(), 1e-3);
   EXPECT_LT((sim.forces().drag_force - v.drag_linear * (wind - sim.state().velocity)).norm(), 0.05);
   EXPECT_GT(sim.state().velocity.x(), 0.01);
   EXPECT_GT(sim.state().velocity.y(), 0.01);
@@ -61,45 +63,45 @@ TEST(SimWind, LowAltitudeDrydenParameters) {
 
 TEST(SimWind, DrydenVarianceAndCorrelationOverALongRun) {
   WindDesc desc;
-  desc.steady = Vec3(0.0, 5.0, 0.0);  // wind toward east: u axis = east, v axis = south
-  desc.turbulence.sigma = Vec3(1.5, 1.0, 0.5);
-  desc.turbulence.length = Vec3(50.0, 50.0, 20.0);
+  desc.steady = Vec3d(0.0, 5.0, 0.0);  // wind toward east: u axis = east, v axis = south
+  desc.turbulence.sigma = Vec3d(1.5, 1.0, 0.5);
+  desc.turbulence.length = Vec3d(50.0, 50.0, 20.0);
   desc.turbulence.airspeed = 5.0;  // T_u = T_v = 10 s, T_w = 4 s
   const double dt = 0.01;
   Wind wind(desc, dt, 7);
   const int lag_u = 1000;  // 10 s = T_u, T_v
   const int lag_w = 400;   // 4 s = T_w
   const long n = 2000000;  // 20000 s = 2000 T_u
-  std::deque<Vec3> history;
-  Vec3 sum = Vec3::Zero();
-  Vec3 sq = Vec3::Zero();
-  Vec3 lagged = Vec3::Zero();
+  std::deque<Vec3d> history;
+  Vec3d sum = Vec3d::Zero();
+  Vec3d sq = Vec3d::Zero();
+  Vec3d lagged = Vec3d::Zero();
   long lagged_n = 0;
   for (long k = 0; k < n; ++k) {
     wind.step();
     // Wind axes: u = east (NED y), v = south (-x), w = down (z).
-    const Vec3 t = wind.turbulence();
-    const Vec3 uvw(t.y(), -t.x(), t.z());
+    const Vec3d t = wind.turbulence();
+    const Vec3d uvw(t.y(), -t.x(), t.z());
     sum += uvw;
     sq += uvw.cwiseProduct(uvw);
     history.push_back(uvw);
     if (history.size() > static_cast<size_t>(lag_u)) {
-      const Vec3& old_u = history.front();
-      const Vec3& old_w = history[history.size() - 1 - static_cast<size_t>(lag_w)];
-      lagged += Vec3(uvw.x() * old_u.x(), uvw.y() * old_u.y(), uvw.z() * old_w.z());
+      const Vec3d& old_u = history.front();
+      const Vec3d& old_w = history[history.size() - 1 - static_cast<size_t>(lag_w)];
+      lagged += Vec3d(uvw.x() * old_u.x(), uvw.y() * old_u.y(), uvw.z() * old_w.z());
       ++lagged_n;
       history.pop_front();
     }
   }
-  const Vec3 mean = sum / static_cast<double>(n);
-  const Vec3 var = sq / static_cast<double>(n) - mean.cwiseProduct(mean);
-  const Vec3 sigma2 = desc.turbulence.sigma.cwiseProduct(desc.turbulence.sigma);
+  const Vec3d mean = sum / static_cast<double>(n);
+  const Vec3d var = sq / static_cast<double>(n) - mean.cwiseProduct(mean);
+  const Vec3d sigma2 = desc.turbulence.sigma.cwiseProduct(desc.turbulence.sigma);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(var(i) / sigma2(i), 1.0, 0.2) << "axis " << i;
     EXPECT_LT(std::fabs(mean(i)), 0.2 * desc.turbulence.sigma(i)) << "axis " << i;
   }
   // Normalised autocorrelation at lag T: exp(-1) for u, (1 - 1/2) exp(-1) for v and w.
-  const Vec3 rho = (lagged / static_cast<double>(lagged_n)).cwiseQuotient(sigma2);
+  const Vec3d rho = (lagged / static_cast<double>(lagged_n)).cwiseQuotient(sigma2);
   EXPECT_NEAR(rho.x(), std::exp(-1.0), 0.07);
   EXPECT_NEAR(rho.y(), 0.5 * std::exp(-1.0), 0.07);
   EXPECT_NEAR(rho.z(), 0.5 * std::exp(-1.0), 0.07);
@@ -107,15 +109,15 @@ TEST(SimWind, DrydenVarianceAndCorrelationOverALongRun) {
 
 TEST(SimWind, TurbulenceStartsInItsStationaryDistribution) {
   WindDesc desc;
-  desc.turbulence.sigma = Vec3(2.0, 1.0, 0.5);
+  desc.turbulence.sigma = Vec3d(2.0, 1.0, 0.5);
   desc.turbulence.airspeed = 3.0;
-  Vec3 sq = Vec3::Zero();
+  Vec3d sq = Vec3d::Zero();
   const int seeds = 4000;
   for (int s = 0; s < seeds; ++s) {
     const Wind wind(desc, 1e-3, static_cast<uint64_t>(s));
     sq += wind.turbulence().cwiseProduct(wind.turbulence());
   }
-  const Vec3 var = sq / seeds;  // no mean wind: u = north, v = east, w = down
+  const Vec3d var = sq / seeds;  // no mean wind: u = north, v = east, w = down
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(var(i) / (desc.turbulence.sigma(i) * desc.turbulence.sigma(i)), 1.0, 0.1) << i;
   }
@@ -123,7 +125,7 @@ TEST(SimWind, TurbulenceStartsInItsStationaryDistribution) {
 
 TEST(SimWind, NoTurbulenceMeansSteadyWindOnly) {
   WindDesc desc;
-  desc.steady = Vec3(1.0, 2.0, 0.5);
+  desc.steady = Vec3d(1.0, 2.0, 0.5);
   Wind wind(desc, 1e-3, 3);
   for (int k = 0; k < 100; ++k) {
     wind.step();
@@ -162,9 +164,11 @@ TEST(SimInjection, WrenchWindowAppliesOnlyInsideItsInterval) {
   VehicleDesc v = paperHexarotor();
   v.drag_linear = 0.0;
   EnvironmentDesc env = emptySky();
-  env.wrenches.push_back({0.2, 0.4, Vec3(7.427, 0.0, 0.0), Vec3(0.0, 0.0, 0.0)});
-  Simulator sim(v, env);
-  startAt(sim, Vec3(0.0, 0.0, -10.0), hoverCommand(v));
+  env.wrenches.push_back({0.2, 0.4, Vec3d(7.427, 0.0, 0.0), Vec3d(0.0, 0.0, 0.0)});
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -10.0), hoverCommand(v));
   for (int k = 0; k < 1000; ++k) {
     const double t = sim.time();
     sim.step(uniform(hoverCommand(v), 6));
@@ -181,8 +185,10 @@ TEST(SimNoise, MeasuredStateHasTheConfiguredDeviation) {
   env.noise.velocity = 0.05;
   env.noise.attitude = 0.01;
   env.noise.rate = 0.02;
-  Simulator sim(paperHexarotor(), env);
-  startAt(sim, Vec3(1.0, 2.0, -3.0), 0.0);
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(paperHexarotor(), env, 1e-3, why)) << why;
+  startAt(sim, Vec3d(1.0, 2.0, -3.0), 0.0);
   const State truth = sim.state();
   Eigen::Vector4d sq = Eigen::Vector4d::Zero();
   const int n = 20000;
@@ -203,7 +209,9 @@ TEST(SimNoise, MeasuredStateHasTheConfiguredDeviation) {
   // Reading the noise does not disturb the true state.
   EXPECT_EQ(sim.state().position, truth.position);
 
-  Simulator clean(paperHexarotor(), emptySky());
+  Simulator clean;
+  std::string why_clean;
+  ASSERT_TRUE(clean.init(paperHexarotor(), emptySky(), 1e-3, why_clean)) << why_clean;
   const State exact = clean.measuredState();
   EXPECT_EQ(exact.position, clean.state().position);
   EXPECT_EQ(exact.attitude.coeffs(), clean.state().attitude.coeffs());
@@ -215,11 +223,11 @@ namespace {
 EnvironmentDesc busy(uint64_t seed) {
   EnvironmentDesc env;
   env.seed = seed;
-  env.wind.steady = Vec3(3.0, 1.0, 0.0);
+  env.wind.steady = Vec3d(3.0, 1.0, 0.0);
   env.wind.turbulence = DrydenTurbulence::lowAltitude(5.0, 8.0);
-  env.wind.gusts.push_back({0.5, 1.0, Vec3(0.0, 5.0, 0.0)});
+  env.wind.gusts.push_back({0.5, 1.0, Vec3d(0.0, 5.0, 0.0)});
   Wall w;
-  w.point = Vec3(0.8, 0.0, 0.0);
+  w.point = Vec3d(0.8, 0.0, 0.0);
   env.walls.push_back(w);
   env.failures.push_back({5, 2.5, 0.3});
   env.noise.position = 0.02;
@@ -229,14 +237,19 @@ EnvironmentDesc busy(uint64_t seed) {
 
 struct Trace {
   std::vector<double> values;
-  void add(const Vec3& v) { values.insert(values.end(), v.data(), v.data() + 3); }
-  void add(const Quat& q) { values.insert(values.end(), q.coeffs().data(), q.coeffs().data() + 4); }
+  void add(const Vec3d& v) { values.insert(values.end(), v.data(), v.data() + 3); }
+  void add(const Quatd& q) { values.insert(values.end(), q.coeffs().data(), q.coeffs().data() + 4); }
 };
 
 Trace run(uint64_t seed) {
   const VehicleDesc v = paperHexarotor();
-  Simulator sim(v, busy(seed));
+  Simulator sim;
+  std::string why;
   Trace tr;
+  if (!sim.init(v, busy(seed), 1e-3, why)) {
+    ADD_FAILURE() << why;
+    return tr;
+  }
   const double u_h = hoverCommand(v);
   for (int k = 0; k < 3000; ++k) {
     Commands u{};

@@ -79,7 +79,8 @@ TEST(SimParameters, SihDefaultsDescribeThePaperHexarotor) {
 TEST(SimParameters, ParametersReproduceThePaperHexarotor) {
   ParamMap p = paperParams();
   VehicleDesc v;
-  ASSERT_EQ(vehicleFromParameters(&ParamMap::get, &p, &v), "");
+  std::string why;
+  ASSERT_TRUE(vehicleFromParameters(&ParamMap::get, &p, v, why)) << why;
   const VehicleDesc ref = paperHexarotor();
   ASSERT_EQ(v.rotors.size(), 6u);
   EXPECT_NEAR(v.mass, ref.mass, 1e-6);
@@ -103,9 +104,10 @@ TEST(SimParameters, PaperAirframeFileMatchesBuiltInHexarotor) {
   fullact::ParameterStore store;
   const fullact::board::ParamFileResult r = fullact::board::loadParamFile(
       store, std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params");
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok) << r.error;
   VehicleDesc v;
-  ASSERT_EQ(vehicleFromParameters(&fullact::ParameterStore::lookup, &store, &v), "");
+  std::string why;
+  ASSERT_TRUE(vehicleFromParameters(&fullact::ParameterStore::lookup, &store, v, why)) << why;
   const VehicleDesc ref = paperHexarotor();
   ASSERT_EQ(v.rotors.size(), ref.rotors.size());
   EXPECT_NEAR(v.mass, ref.mass, 1e-5);
@@ -125,7 +127,8 @@ TEST(SimParameters, ReversibleBitsAndAxisNormalisation) {
   p.values["CA_ROTOR1_AY"] *= 3.f;
   p.values["CA_ROTOR1_AZ"] *= 3.f;
   VehicleDesc v;
-  ASSERT_EQ(vehicleFromParameters(&ParamMap::get, &p, &v), "");
+  std::string why;
+  ASSERT_TRUE(vehicleFromParameters(&ParamMap::get, &p, v, why)) << why;
   EXPECT_TRUE(v.rotors[0].bidirectional);
   EXPECT_FALSE(v.rotors[1].bidirectional);
   EXPECT_TRUE(v.rotors[2].bidirectional);
@@ -167,12 +170,15 @@ TEST(SimParameters, MissingOrBadParametersAreRefusedAndLeaveTheOutputAlone) {
       p.values[c.name] = c.value;
     }
     VehicleDesc v = before;
-    const std::string err = vehicleFromParameters(&ParamMap::get, &p, &v);
+    std::string err;
+    EXPECT_FALSE(vehicleFromParameters(&ParamMap::get, &p, v, err)) << c.name;
     EXPECT_NE(err.find(expect), std::string::npos) << c.name << ": got '" << err << "'";
     EXPECT_FALSE(err.empty()) << c.name;
     EXPECT_EQ(v.mass, before.mass) << c.name;
     EXPECT_EQ(v.rotors.size(), before.rotors.size()) << c.name;
   }
   VehicleDesc v;
-  EXPECT_FALSE(vehicleFromParameters(nullptr, nullptr, &v).empty());
+  std::string why;
+  EXPECT_FALSE(vehicleFromParameters(nullptr, nullptr, v, why));
+  EXPECT_FALSE(why.empty());
 }

@@ -2,3 +2,8 @@ fullact_add_test(test_sitl_scenarios SOURCES test_scenarios.cpp LIBS fullact_sit
                  LABELS closed_loop)
 target_compile_definitions(test_sitl_scenarios PRIVATE FULLACT_SITL_BIN="$<TARGET_FILE:fullact_sitl>")
 add_dependencies(test_sitl_scenarios fullact_sitl)
+
+# The runner's rooms on their own: parameter layers and vehicle set-up, the sequencer, the sample
+# builder.
+fullact_add_test(test_sitl_runner_parts SOURCES test_setup.cpp test_sequencer.cpp
+                 test_sample_builder.cpp LIBS fullact_sitl_runner LABELS sitl)

@@ -35,8 +35,8 @@ uint64_t deriveSeed(uint64_t seed, uint64_t stream);
 // driven by unit-intensity white noise. The continuous process is sampled exactly (no
 // approximation of the filter), so each component's variance is sigma^2 at any time step.
 struct DrydenTurbulence {
-  Vec3 sigma{0.0, 0.0, 0.0};      // m/s, intensities (u, v, w); all zero = no turbulence
-  Vec3 length{200.0, 200.0, 50.0};  // m, scale lengths L_u, L_v, L_w
+  Vec3d sigma{0.0, 0.0, 0.0};      // m/s, intensities (u, v, w); all zero = no turbulence
+  Vec3d length{200.0, 200.0, 50.0};  // m, scale lengths L_u, L_v, L_w
   double airspeed{0.0};           // m/s carrying the turbulence; <= 0: |steady wind|, at least 1 m/s
 
   // MIL-F-8785C low-altitude model at height h [m] above ground with the wind speed w20 [m/s]
@@ -51,11 +51,11 @@ struct DrydenTurbulence {
 struct Gust {
   double start{0.0};     // s
   double duration{1.0};  // s
-  Vec3 peak{0.0, 0.0, 0.0};  // m/s, NED
+  Vec3d peak{0.0, 0.0, 0.0};  // m/s, NED
 };
 
 struct WindDesc {
-  Vec3 steady{0.0, 0.0, 0.0};  // m/s, NED (wind velocity: air moving toward +x for x > 0)
+  Vec3d steady{0.0, 0.0, 0.0};  // m/s, NED (wind velocity: air moving toward +x for x > 0)
   DrydenTurbulence turbulence;
   std::vector<Gust> gusts;
 };
@@ -66,17 +66,17 @@ class Wind {
  public:
   Wind(const WindDesc& desc, double dt, uint64_t seed);
   void step();
-  Vec3 velocity(double t) const { return base_ + gusts(t); }
-  Vec3 turbulence() const { return turbulence_; }  // NED
-  Vec3 gusts(double t) const;
-  static Vec3 gustVelocity(const Gust& gust, double t);
+  Vec3d velocity(double t) const { return base_ + gusts(t); }
+  Vec3d turbulence() const { return turbulence_; }  // NED
+  Vec3d gusts(double t) const;
+  static Vec3d gustVelocity(const Gust& gust, double t);
 
  private:
   void refreshBase();
 
   WindDesc desc_;
   GaussianRng rng_;
-  Mat3 wind_to_ned_{Mat3::Identity()};
+  Mat3d wind_to_ned_{Mat3d::Identity()};
   bool turbulent_{false};
   // u: first-order Gauss-Markov x' = a x + b n.
   double u_state_{0.0};
@@ -91,16 +91,16 @@ class Wind {
   };
   Filter2 v_;
   Filter2 w_;
-  Vec3 turbulence_{0.0, 0.0, 0.0};
-  Vec3 base_{0.0, 0.0, 0.0};
+  Vec3d turbulence_{0.0, 0.0, 0.0};
+  Vec3d base_{0.0, 0.0, 0.0};
 };
 
 // Vertical wall: the plane through `point` with horizontal unit `normal` pointing into the free side.
 // Only the vehicle's contact point touches it: spring-damper normal force (never pulling) and Coulomb
 // friction opposing the contact point's sliding velocity.
 struct Wall {
-  Vec3 point{0.0, 0.0, 0.0};    // m, NED
-  Vec3 normal{-1.0, 0.0, 0.0};  // into the free side, horizontal
+  Vec3d point{0.0, 0.0, 0.0};    // m, NED
+  Vec3d normal{-1.0, 0.0, 0.0};  // into the free side, horizontal
   double stiffness{5000.0};     // N/m
   double damping{50.0};         // N/(m/s)
   double friction{0.3};         // Coulomb coefficient mu
@@ -117,8 +117,8 @@ struct Ground {
 struct WrenchInjection {
   double start{0.0};
   double end{0.0};
-  Vec3 force{0.0, 0.0, 0.0};   // N, NED
-  Vec3 torque{0.0, 0.0, 0.0};  // N m, body FRD
+  Vec3d force{0.0, 0.0, 0.0};   // N, NED
+  Vec3d torque{0.0, 0.0, 0.0};  // N m, body FRD
 };
 
 // From `time` on, rotor `rotor` produces `efficiency` times its thrust and drag torque (0 = stopped).

@@ -16,8 +16,9 @@ using ParamGetter = bool (*)(void* ctx, const char* name, float* out);
 // rotor n bidirectional) and SIH_{MASS,IXX,IYY,IZZ,IXY,IXZ,IYZ,T_TAU_UP,T_TAU_DN,W_MAX,KDV,KDW,
 // ROD_X,ROD_Y,ROD_Z}. Rotor n gets kf = CT / SIH_W_MAX^2 (so its steady thrust is CT u),
 // w_min = SIH_W_MAX sqrt(MIN) (0 for a bidirectional rotor), the axis normalised.
-// Returns "" and fills *out on success; otherwise the problem (missing parameter, or the
-// checkVehicle message) and *out is unchanged.
-std::string vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc* out);
+// Fills `out` on success; otherwise false with the problem (missing parameter, or the checkVehicle
+// message) in `why`, and `out` unchanged.
+[[nodiscard]] bool vehicleFromParameters(ParamGetter get, void* ctx, VehicleDesc& out,
+                                         std::string& why);
 
 }  // namespace fullact::sim

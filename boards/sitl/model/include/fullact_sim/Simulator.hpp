@@ -15,33 +15,33 @@
 
 namespace fullact::sim {
 
-using Quat = Eigen::Quaterniond;
+using Quatd = Eigen::Quaterniond;
 using Commands = std::array<double, kMaxRotors>;
 
 // Rigid-body state: NED position and velocity of the centre of mass, attitude body -> NED (Hamilton),
 // body rates FRD.
 struct State {
-  Vec3 position{0.0, 0.0, 0.0};
-  Vec3 velocity{0.0, 0.0, 0.0};
-  Quat attitude{Quat::Identity()};
-  Vec3 rates{0.0, 0.0, 0.0};
+  Vec3d position{0.0, 0.0, 0.0};
+  Vec3d velocity{0.0, 0.0, 0.0};
+  Quatd attitude{Quatd::Identity()};
+  Vec3d rates{0.0, 0.0, 0.0};
 };
 
 // Breakdown of what acts on the body, evaluated at one instant.
 struct Forces {
-  Vec3 rotor_force{0.0, 0.0, 0.0};      // N, body: sum of rotor thrusts
-  Vec3 rotor_torque{0.0, 0.0, 0.0};     // N m, body: thrust moments and drag torques
-  Vec3 drag_force{0.0, 0.0, 0.0};       // N, NED
-  Vec3 drag_torque{0.0, 0.0, 0.0};      // N m, body
-  Vec3 contact_force{0.0, 0.0, 0.0};    // N, NED: walls
-  Vec3 contact_torque{0.0, 0.0, 0.0};   // N m, body: walls
-  Vec3 ground_force{0.0, 0.0, 0.0};     // N, NED: reaction holding a landed vehicle
-  Vec3 external_force{0.0, 0.0, 0.0};   // N, NED: injected
-  Vec3 external_torque{0.0, 0.0, 0.0};  // N m, body: injected
-  Vec3 acceleration{0.0, 0.0, 0.0};     // m/s^2, NED, including gravity
-  Vec3 angular_acceleration{0.0, 0.0, 0.0};  // rad/s^2, body
-  Vec3 specific_force{0.0, 0.0, 0.0};   // m/s^2, body: what an accelerometer measures
-  Vec3 wind{0.0, 0.0, 0.0};             // m/s, NED air velocity at the vehicle
+  Vec3d rotor_force{0.0, 0.0, 0.0};      // N, body: sum of rotor thrusts
+  Vec3d rotor_torque{0.0, 0.0, 0.0};     // N m, body: thrust moments and drag torques
+  Vec3d drag_force{0.0, 0.0, 0.0};       // N, NED
+  Vec3d drag_torque{0.0, 0.0, 0.0};      // N m, body
+  Vec3d contact_force{0.0, 0.0, 0.0};    // N, NED: walls
+  Vec3d contact_torque{0.0, 0.0, 0.0};   // N m, body: walls
+  Vec3d ground_force{0.0, 0.0, 0.0};     // N, NED: reaction holding a landed vehicle
+  Vec3d external_force{0.0, 0.0, 0.0};   // N, NED: injected
+  Vec3d external_torque{0.0, 0.0, 0.0};  // N m, body: injected
+  Vec3d acceleration{0.0, 0.0, 0.0};     // m/s^2, NED, including gravity
+  Vec3d angular_acceleration{0.0, 0.0, 0.0};  // rad/s^2, body
+  Vec3d specific_force{0.0, 0.0, 0.0};   // m/s^2, body: what an accelerometer measures
+  Vec3d wind{0.0, 0.0, 0.0};             // m/s, NED air velocity at the vehicle
 };
 
 // Wall contact at one instant (the sum over walls; `wall` is the first wall touched, -1 for none).
@@ -50,24 +50,31 @@ struct ContactInfo {
   int wall{-1};
   double penetration{0.0};   // m, deepest
   double normal_force{0.0};  // N, sum of normal force magnitudes
-  Vec3 friction_force{0.0, 0.0, 0.0};  // N, NED
-  Vec3 point{0.0, 0.0, 0.0};           // m, NED position of the contact point
+  Vec3d friction_force{0.0, 0.0, 0.0};  // N, NED
+  Vec3d point{0.0, 0.0, 0.0};           // m, NED position of the contact point
 };
 
 class Simulator {
  public:
-  // Throws std::invalid_argument naming the first problem when the vehicle, the environment or the
-  // step cannot be simulated (checkVehicle / checkSetup). Starts at t = 0, at rest on the ground
-  // (or at the origin without ground), rotors stopped.
-  Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt = 1.0e-3);
+  // Not initialized: step() does nothing until init() succeeds.
+  Simulator();
 
-  // "" when the combination is valid: also refuses walls too stiff or damped for the time step.
-  static std::string checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& environment,
-                                double dt);
+  // Takes the vehicle, the environment and the time step when checkSetup accepts them, and starts
+  // at t = 0, at rest on the ground (or at the origin without ground), rotors stopped. Otherwise
+  // false with the first problem in `why`, and the simulator is unchanged.
+  [[nodiscard]] bool init(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt,
+                          std::string& why);
+  bool initialized() const { return initialized_; }
+
+  // Whether the combination can be simulated (checkVehicle, then the environment and the step; also
+  // refuses walls too stiff or damped for the time step). false with the first problem in `why`.
+  [[nodiscard]] static bool checkSetup(const VehicleDesc& vehicle,
+                                       const EnvironmentDesc& environment, double dt,
+                                       std::string& why);
 
   // Advances one time step with rotor commands u_i held: [0, 1] for normal rotors ([-1, 1]
   // bidirectional), values beyond are clamped, non-finite values and exact zero stop the rotor.
-  // Entries past the rotor count are ignored.
+  // Entries past the rotor count are ignored. Does nothing before init().
   void step(const Commands& u);
 
   double time() const { return static_cast<double>(steps_) * dt_; }
@@ -83,7 +90,7 @@ class Simulator {
   // Rotor speeds in rad/s (e.g. to start a test at hover); clamped to [-w_max, w_max].
   void setRotorSpeeds(const std::array<double, kMaxRotors>& w);
   // Extra wrench applied until changed (force NED at the centre of mass, torque body).
-  void setExternalWrench(const Vec3& force, const Vec3& torque);
+  void setExternalWrench(const Vec3d& force, const Vec3d& torque);
 
   int rotorCount() const { return static_cast<int>(vehicle_.rotors.size()); }
   double rotorSpeed(int i) const { return w_[static_cast<size_t>(i)]; }
@@ -101,30 +108,34 @@ class Simulator {
   // The state the controller sees: the true state plus seeded Gaussian noise (EnvironmentDesc::noise).
   // Each call draws new noise from the noise stream.
   State measuredState();
-  Vec3 windVelocity() const { return wind_.velocity(time()); }
+  Vec3d windVelocity() const { return wind_.velocity(time()); }
 
  private:
   struct Deriv {
-    Vec3 dp;
-    Vec3 dv;
+    Vec3d dp;
+    Vec3d dv;
     Eigen::Vector4d dq;  // (w, x, y, z)
-    Vec3 dw;
+    Vec3d dw;
   };
   struct BodyWrench {
-    Vec3 force{0.0, 0.0, 0.0};
-    Vec3 torque{0.0, 0.0, 0.0};
+    Vec3d force{0.0, 0.0, 0.0};
+    Vec3d torque{0.0, 0.0, 0.0};
   };
 
+  // Builds from a setup checkSetup accepted (or the empty default one).
+  Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt);
+
   BodyWrench rotorWrench(const std::array<double, kMaxRotors>& w) const;
-  Deriv derivative(const State& s, const BodyWrench& rotors, const Vec3& wind, const Vec3& ext_f,
-                   const Vec3& ext_t, Forces* forces, ContactInfo* contact) const;
-  void wallContact(const State& s, const Eigen::Matrix3d& r, Vec3* force, Vec3* torque,
+  Deriv derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind, const Vec3d& ext_f,
+                   const Vec3d& ext_t, Forces* forces, ContactInfo* contact) const;
+  void wallContact(const State& s, const Eigen::Matrix3d& r, Vec3d* force, Vec3d* torque,
                    ContactInfo* contact) const;
-  void externalWrench(double t, Vec3* force, Vec3* torque) const;
+  void externalWrench(double t, Vec3d* force, Vec3d* torque) const;
   void updateFailures(double t);
   bool onGround(const State& s) const;
   void land();
 
+  bool initialized_{false};
   VehicleDesc vehicle_;
   EnvironmentDesc env_;
   double dt_;
@@ -137,11 +148,11 @@ class Simulator {
   std::array<double, kMaxRotors> decay_up_half_{};
   std::array<double, kMaxRotors> decay_down_full_{};
   std::array<double, kMaxRotors> decay_down_half_{};
-  Mat3 inertia_inv_{Mat3::Identity()};
+  Mat3d inertia_inv_{Mat3d::Identity()};
   double inv_mass_{1.0};
   double inv_meff_max_{1.0};  // largest 1/effective mass at the contact point (friction smoothing)
-  Vec3 user_force_{0.0, 0.0, 0.0};
-  Vec3 user_torque_{0.0, 0.0, 0.0};
+  Vec3d user_force_{0.0, 0.0, 0.0};
+  Vec3d user_torque_{0.0, 0.0, 0.0};
   Wind wind_;
   GaussianRng noise_rng_;
   bool landed_{false};

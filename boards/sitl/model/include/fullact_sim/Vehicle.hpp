@@ -8,8 +8,8 @@
 
 namespace fullact::sim {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using Vec3d = Eigen::Vector3d;
+using Mat3d = Eigen::Matrix3d;
 
 constexpr int kMaxRotors = 12;  // PX4's CA_ROTOR_COUNT limit; commands arrive as std::array<double, 12>
 constexpr double kGravity = 9.80665;  // m/s^2, the controller's value
@@ -19,8 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 // controller's effectiveness column ct (p x a) - ct km a (PX4 CA_ROTORn_KM, km > 0 for a rotor
 // spinning counter-clockwise seen from above, whose reaction yaws the body clockwise = +z in FRD).
 struct RotorDesc {
-  Vec3 position{0.0, 0.0, 0.0};  // m, body FRD
-  Vec3 axis{0.0, 0.0, -1.0};     // thrust direction, body FRD, unit length
+  Vec3d position{0.0, 0.0, 0.0};  // m, body FRD
+  Vec3d axis{0.0, 0.0, -1.0};     // thrust direction, body FRD, unit length
   double kf{0.0};                // N/(rad/s)^2
   double km{0.0};                // m, drag torque per newton of thrust, sign = spin direction
   double w_max{0.0};             // rad/s at command 1
@@ -37,15 +37,15 @@ struct RotorDesc {
 
 struct VehicleDesc {
   double mass{1.0};                          // kg
-  Mat3 inertia{Mat3::Identity()};            // kg m^2, body frame about the centre of mass
+  Mat3d inertia{Mat3d::Identity()};            // kg m^2, body frame about the centre of mass
   double drag_linear{0.0};                   // N/(m/s), force -k (v - v_wind)
   double drag_angular{0.0};                  // N m/(rad/s), torque -k w
-  Vec3 contact_point{0.0, 0.0, 0.0};         // m, body FRD: the point that touches walls (rod tip)
+  Vec3d contact_point{0.0, 0.0, 0.0};         // m, body FRD: the point that touches walls (rod tip)
   std::vector<RotorDesc> rotors;
 };
 
-// "" when the description can be simulated, else what is wrong (first problem found).
-std::string checkVehicle(const VehicleDesc& vehicle);
+// Whether the description can be simulated; false with the first problem found in `why`.
+[[nodiscard]] bool checkVehicle(const VehicleDesc& vehicle, std::string& why);
 
 // The paper's hexarotor (DESIGN.md 6): arms at 30 + 60 i deg, 0.4 m, rotor axes tilted sideways about
 // the arm by -30/+30 deg alternately, spin CW/CCW alternately, kf = 2.1621e-5, km = 0.05,
@@ -54,6 +54,6 @@ VehicleDesc paperHexarotor();
 
 // Unit thrust axis of a rotor on an arm at `arm_angle` (from +x toward +y) whose axis is tilted by
 // `tilt` about the arm direction, starting from straight up (0, 0, -1). Radians.
-Vec3 tiltedArmAxis(double arm_angle, double tilt);
+Vec3d tiltedArmAxis(double arm_angle, double tilt);
 
 }  // namespace fullact::sim

@@ -1,0 +1,139 @@
+#include "SitlVehicle.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "fullact_sim/FromParameters.hpp"
+
+namespace fullact::sitl {
+
+namespace {
+
+sim::Vec3d toVec(const ScenarioVec3& a) { return sim::Vec3d(a[0], a[1], a[2]); }
+
+}  // namespace
+
+bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env,
+                   std::string& why) {
+  sim::EnvironmentDesc e;
+  e.seed = seed;
+  e.wind.steady = toVec(sc.wind.steady_mps);
+  if (sc.wind.turbulence_mps > 0.0) {
+    const double s = sc.wind.turbulence_mps;
+    e.wind.turbulence.sigma = sim::Vec3d(s, s, s);
+    const double l = sc.wind.turbulence_scale_m;
+    e.wind.turbulence.length = sim::Vec3d(l, l, l);
+  }
+  for (const auto& g : sc.wind.gusts) {
+    e.wind.gusts.push_back({g.start_s, g.duration_s, toVec(g.peak_mps)});
+  }
+  for (const auto& w : sc.walls) {
+    sim::Wall wall;
+    wall.point = toVec(w.point);
+    wall.normal = toVec(w.normal).normalized();
+    wall.stiffness = w.stiffness_npm;
+    wall.damping = w.damping_nspm;
+    wall.friction = w.friction;
+    e.walls.push_back(wall);
+  }
+  for (const auto& f : sc.external_forces) {
+    if (f.body_frame && toVec(f.force_n).norm() > 0.0) {
+      why = "external_forces: a body-frame force is not supported by the model (give it in NED)";
+      return false;
+    }
+    e.wrenches.push_back(
+        {f.start_s, f.start_s + f.duration_s, toVec(f.force_n), toVec(f.torque_nm)});
+  }
+  for (const auto& f : sc.failures) {
+    e.failures.push_back({f.rotor, f.time_s, f.efficiency});
+  }
+  e.noise.position = sc.sensor_noise.position_m;
+  e.noise.velocity = sc.sensor_noise.velocity_mps;
+  e.noise.attitude = degToRad(sc.sensor_noise.attitude_deg);
+  e.noise.rate = degToRad(sc.sensor_noise.gyro_dps);
+  env = e;
+  return true;
+}
+
+VehicleState estimateOf(const sim::State& s) {
+  VehicleState v;
+  v.position = s.position.cast<float>();
+  v.velocity = s.velocity.cast<float>();
+  v.attitude = s.attitude.cast<float>();
+  v.body_rates = s.rates.cast<float>();
+  return v;
+}
+
+bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant,
+                        const SetupOptions& opt, std::string& why) {
+  if (!layerParameters(sc, variant, opt.default_airframe, opt.overrides, store_, airframe_, why)) {
+    return false;
+  }
+  std::string refused;
+  sim::VehicleDesc vehicle;
+  if (!sim::vehicleFromParameters(&ParameterStore::lookup, &store_, vehicle, refused)) {
+    why = "vehicle model: " + refused;
+    return false;
+  }
+  seed_ = opt.seed.value_or(sc.seed);
+  sim::EnvironmentDesc env;
+  if (!environmentOf(sc, seed_, env, why)) {
+    return false;
+  }
+  if (!sim_.init(vehicle, env, kDt, refused)) {
+    why = "simulation setup: " + refused;
+    return false;
+  }
+  if (const Result r = fc_.init(); !r) {
+    why = std::string("flight controller: ") + r.message;
+    return false;
+  }
+  sim::State start;
+  start.position = toVec(sc.initial_position);
+  start.velocity = toVec(sc.initial_velocity);
+  start.attitude =
+      sim::Quatd(Eigen::AngleAxisd(degToRad(sc.initial_yaw_deg), sim::Vec3d::UnitZ()));
+  sim_.setState(start);
+  return true;
+}
+
+bool SitlVehicle::launch(bool in_air, std::string& why) {
+  if (const Result r = fc_.arm(); !r) {
+    why = std::string("arm: ") + r.message;
+    return false;
+  }
+  if (!in_air) {
+    if (const Result r = fc_.takeoff(); !r) {
+      why = std::string("takeoff: ") + r.message;
+      return false;
+    }
+    return true;
+  }
+  // Rotors at the speed of the hover command, so the first step already holds the weight.
+  std::array<double, sim::kMaxRotors> w{};
+  const double u_hover = store_.getFloat(ParamId::MPC_THR_HOVER);
+  for (int i = 0; i < sim_.rotorCount(); ++i) {
+    w[static_cast<size_t>(i)] =
+        sim_.vehicle().rotors[static_cast<size_t>(i)].w_max * std::sqrt(u_hover);
+  }
+  sim_.setRotorSpeeds(w);
+  if (const Result r = fc_.startInAir(estimateOf(sim_.state())); !r) {
+    why = std::string("start in air: ") + r.message;
+    return false;
+  }
+  return true;
+}
+
+uint64_t SitlVehicle::timeUs() const {
+  return static_cast<uint64_t>(std::llround(sim_.time() * 1e6));
+}
+
+const FlightControllerOutput& SitlVehicle::control() {
+  const FlightControllerOutput& out = fc_.update(timeUs(), estimateOf(sim_.measuredState()));
+  for (int i = 0; i < sim::kMaxRotors; ++i) {
+    u_[static_cast<size_t>(i)] = i < out.count ? out.u[static_cast<size_t>(i)] : 0.0;
+  }
+  return out;
+}
+
+}  // namespace fullact::sitl
