@@ -1,6 +1,7 @@
 MAKEFLAGS += --no-print-directory
 # FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
-# `make test` runs every test (release build, then an ASan/UBSan build), `make bench` the benchmarks.
+# `make test` runs every test (release build, then an ASan/UBSan build), `make bench` the benchmarks,
+# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys).
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
@@ -40,6 +41,10 @@ bench: build
 
 sitl: build
 	@bash boards/sitl/run_paper_scenario.sh $(BUILD) out/sitl
+
+docs: build
+	@$(BUILD)/boards/common/fullact_param_docs docs/parameters.md
+	@$(BUILD)/boards/sitl/scenario/fullact_scenario_docs docs/scenarios.md
 
 eval: build
 	@$(BUILD)/boards/eval/fullact_eval

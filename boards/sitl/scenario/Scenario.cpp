@@ -9,11 +9,14 @@
 #include <set>
 #include <sstream>
 
+#include "scenario/ScenarioSchema.hpp"
+
 namespace fullact::sitl {
 
 namespace {
 
 namespace fs = std::filesystem;
+using T = ScenarioKeyType;
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -33,8 +36,24 @@ bool validParamName(const std::string& s) {
   return !(s[0] >= '0' && s[0] <= '9');
 }
 
-// Validating reader: every getter checks type and range and, on the first problem, records
-// "<file>:<line>: <key>: <what>" and returns false. Callers stop at the first false.
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string index(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+// A mapping of the file being read: the node, its place in the schema ("walls[]") and its key path
+// in messages ("walls[0]").
+struct Section {
+  YAML::Node node;
+  std::string schema;
+  std::string at;
+};
+
+// Validating reader: every getter checks type and range against the schema table and, on the first
+// problem, records "<file>:<line>: <key>: <what>" and returns false. Callers stop at the first
+// false. An absent optional key takes the table's default (when it has one).
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -59,36 +78,166 @@ class Reader {
     const YAML::Mark m = n.Mark();
     return m.line >= 0 ? m.line + 1 : 0;
   }
+  static std::string sizeNote(const YAML::Node& node) {
+    return node.IsSequence() ? " (got " + std::to_string(node.size()) + ")" : std::string();
+  }
 
-  // `node` must be a map whose keys are all in `allowed`, each once.
-  bool map(const YAML::Node& node, const std::string& path, const std::set<std::string>& allowed) {
+  // `node` must be a mapping of the schema's keys under `schema`, each at most once, the required
+  // ones present.
+  bool open(const YAML::Node& node, const std::string& schema, const std::string& at,
+            Section& out) {
     if (!node.IsMap()) {
-      return fail(node, path.empty() ? "(top level)" : path, "must be a mapping of keys to values");
+      return fail(node, at.empty() ? "(top level)" : at, "must be a mapping of keys to values");
+    }
+    const std::vector<const ScenarioKey*> keys = scenarioChildren(schema);
+    std::set<std::string> allowed;
+    for (const ScenarioKey* k : keys) {
+      allowed.insert(scenarioKeyName(k->path));
     }
     std::set<std::string> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) {
-        return fail(kv.first, path, "keys must be plain names");
+        return fail(kv.first, at, "keys must be plain names");
       }
       const std::string key = kv.first.Scalar();
-      const std::string full = path.empty() ? key : path + "." + key;
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) {
           list += (list.empty() ? "" : ", ") + a;
         }
-        return fail(kv.first, full, "unknown key (allowed here: " + list + ")");
+        return fail(kv.first, join(at, key), "unknown key (allowed here: " + list + ")");
       }
       if (!seen.insert(key).second) {
-        return fail(kv.first, full, "given twice");
+        return fail(kv.first, join(at, key), "given twice");
       }
     }
+    for (const ScenarioKey* k : keys) {
+      const std::string name = scenarioKeyName(k->path);
+      if (k->required && !node[name].IsDefined()) {
+        return fail(node, join(at, name), "missing");
+      }
+    }
+    out = {node, schema, at};
     return true;
   }
 
-  // A finite number in [lo, hi] (or (lo, hi] when lo_open).
-  bool number(const YAML::Node& node, const std::string& key, double& out, double lo, double hi,
-              bool lo_open = false) {
+  // The key `name` of `s` when given, else nothing to read (defaults applied by the caller's get).
+  const ScenarioKey* spec(const Section& s, const char* name, T type) {
+    const ScenarioKey* k = findScenarioKey(join(s.schema, name));
+    if (k == nullptr || k->type != type) {
+      failLine(lineOf(s.node), join(s.at, name), "no such key of this type in the schema table");
+      return nullptr;
+    }
+    return k;
+  }
+
+  bool get(const Section& s, const char* name, double& out) {
+    const ScenarioKey* k = spec(s, name, T::Number);
+    if (k == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    if (!n.IsDefined()) {
+      out = std::isnan(k->def) ? out : k->def;
+      return true;
+    }
+    return number(n, join(s.at, name), *k, out);
+  }
+
+  bool get(const Section& s, const char* name, ScenarioVec3& out) {
+    const ScenarioKey* k = spec(s, name, T::Vec3);
+    if (k == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    if (!n.IsDefined()) {
+      if (!std::isnan(k->def)) out = {k->def, k->def, k->def};
+      return true;
+    }
+    const std::string key = join(s.at, name);
+    if (!n.IsSequence() || n.size() != 3) {
+      return fail(n, key, "must be a list of 3 numbers [x, y, z]" + sizeNote(n));
+    }
+    ScenarioVec3 v{};
+    for (size_t i = 0; i < 3; ++i) {
+      if (!number(n[i], index(key, i), *k, v[i])) {
+        return false;
+      }
+    }
+    out = v;
+    return true;
+  }
+
+  bool get(const Section& s, const char* name, bool& out) {
+    const ScenarioKey* k = spec(s, name, T::Bool);
+    if (k == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    if (!n.IsDefined()) {
+      out = std::isnan(k->def) ? out : k->def != 0.0;
+      return true;
+    }
+    if (!n.IsScalar() || !isBoolText(n.Scalar())) {
+      return fail(n, join(s.at, name), "must be true or false");
+    }
+    out = n.as<bool>();
+    return true;
+  }
+
+  bool get(const Section& s, const char* name, std::string& out, T type = T::String) {
+    if (spec(s, name, type) == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    return !n.IsDefined() || string(n, join(s.at, name), out);
+  }
+
+  bool integer(const Section& s, const char* name, long long& out) {
+    const ScenarioKey* k = spec(s, name, T::Integer);
+    if (k == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    if (!n.IsDefined()) {
+      out = std::isnan(k->def) ? out : static_cast<long long>(k->def);
+      return true;
+    }
+    const std::string key = join(s.at, name);
+    long long v = 0;
+    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
+      return fail(n, key,
+                  "must be a whole number" +
+                      (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
+    }
+    const auto lo = static_cast<long long>(k->lo);
+    const auto hi = static_cast<long long>(k->hi);
+    if (v < lo || v > hi) {
+      return fail(n, key,
+                  std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+    }
+    out = v;
+    return true;
+  }
+
+  // A Choice key: one of the table's words, or `out` unchanged when absent.
+  bool choice(const Section& s, const char* name, std::string& out) {
+    const ScenarioKey* k = spec(s, name, T::Choice);
+    if (k == nullptr) return false;
+    const YAML::Node n = s.node[name];
+    if (!n.IsDefined()) return true;
+    const std::string key = join(s.at, name);
+    std::string word;
+    if (!string(n, key, word)) return false;
+    std::vector<std::string> words;
+    std::stringstream ss(k->choices);
+    for (std::string w; std::getline(ss, w, '|');) {
+      words.push_back(w);
+    }
+    if (std::find(words.begin(), words.end(), word) != words.end()) {
+      out = word;
+      return true;
+    }
+    std::string list;
+    for (size_t i = 0; i < words.size(); ++i) {
+      list += (i == 0 ? "" : (i + 1 == words.size() ? " or " : ", ")) + ("'" + words[i] + "'");
+    }
+    return fail(n, key, "must be " + list + ", got '" + word + "'");
+  }
+
+  // A finite number within the range of `k`.
+  bool number(const YAML::Node& node, const std::string& key, const ScenarioKey& k, double& out) {
     if (!node.IsScalar()) {
       return fail(node, key, "must be a number");
     }
@@ -99,42 +248,12 @@ class Reader {
     if (!std::isfinite(v)) {
       return fail(node, key, "must be finite, got '" + node.Scalar() + "'");
     }
-    if ((lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
-      return fail(
-          node, key,
-          fmt(v) + " is out of range " + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
+    if ((k.lo_open ? !(v > k.lo) : !(v >= k.lo)) || !(v <= k.hi)) {
+      return fail(node, key,
+                  fmt(v) + " is out of range " + (k.lo_open ? "(" : "[") + fmt(k.lo) + ", " +
+                      fmt(k.hi) + "]");
     }
     out = v;
-    return true;
-  }
-  bool optNumber(const YAML::Node& parent, const char* name, const std::string& path, double& out,
-                 double lo, double hi, bool lo_open = false) {
-    const YAML::Node n = parent[name];
-    return !n.IsDefined() || number(n, join(path, name), out, lo, hi, lo_open);
-  }
-
-  bool integer(const YAML::Node& node, const std::string& key, long long& out, long long lo,
-               long long hi) {
-    long long v = 0;
-    if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v)) {
-      return fail(node, key,
-                  "must be a whole number" +
-                      (node.IsScalar() ? ", got '" + node.Scalar() + "'" : std::string()));
-    }
-    if (v < lo || v > hi) {
-      return fail(node, key,
-                  std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
-                      std::to_string(hi) + "]");
-    }
-    out = v;
-    return true;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key, bool& out) {
-    if (!node.IsScalar() || !isBoolText(node.Scalar())) {
-      return fail(node, key, "must be true or false");
-    }
-    out = node.as<bool>();
     return true;
   }
 
@@ -146,41 +265,11 @@ class Reader {
     return true;
   }
 
-  // A sequence of exactly 3 finite numbers, each within +-limit.
-  bool vec3(const YAML::Node& node, const std::string& key, ScenarioVec3& out, double limit) {
-    if (!node.IsSequence() || node.size() != 3) {
-      return fail(node, key, "must be a list of 3 numbers [x, y, z]" + sizeNote(node));
-    }
-    ScenarioVec3 v{};
-    for (size_t i = 0; i < 3; ++i) {
-      if (!number(node[i], key + "[" + std::to_string(i) + "]", v[i], -limit, limit)) {
-        return false;
-      }
-    }
-    out = v;
-    return true;
-  }
-  bool optVec3(const YAML::Node& parent, const char* name, const std::string& path,
-               ScenarioVec3& out, double limit) {
-    const YAML::Node n = parent[name];
-    return !n.IsDefined() || vec3(n, join(path, name), out, limit);
-  }
-
   bool sequence(const YAML::Node& node, const std::string& key) {
     if (!node.IsSequence()) {
       return fail(node, key, "must be a list");
     }
     return true;
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  static std::string index(const std::string& path, size_t i) {
-    return path + "[" + std::to_string(i) + "]";
-  }
-  static std::string sizeNote(const YAML::Node& node) {
-    return node.IsSequence() ? " (got " + std::to_string(node.size()) + ")" : std::string();
   }
 
  private:
@@ -195,13 +284,18 @@ class Reader {
   std::string error_;
 };
 
+// The table entry of a key the reader relies on (present by construction; the schema test checks).
+const ScenarioKey& schemaKey(const char* path) {
+  static const ScenarioKey none{"", T::Number, "", false, 0, "", 1, 0, false, "", "", "", ""};
+  const ScenarioKey* k = findScenarioKey(path);
+  return k != nullptr ? *k : none;
+}
+
 // ---- sections ----------------------------------------------------------------------------------
 
-constexpr double kMaxPos = 10000;   // m, any coordinate
-constexpr double kMaxTime = 36000;  // s
-
 bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
-                  const ScenarioLoadOptions& opt, std::vector<ScenarioParam>& out) {
+                  const ScenarioKey& spec, const ScenarioLoadOptions& opt,
+                  std::vector<ScenarioParam>& out) {
   if (!node.IsMap()) {
     return r.fail(node, path, "must be a mapping NAME: value");
   }
@@ -218,7 +312,7 @@ bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
     ScenarioParam p;
     p.name = name;
     p.line = Reader::lineOf(kv.first);
-    if (!r.number(kv.second, key, p.value, -1e9, 1e9)) {
+    if (!r.number(kv.second, key, spec, p.value)) {
       return false;
     }
     std::string why;
@@ -231,29 +325,33 @@ bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
 }
 
 bool readInitial(Reader& r, const YAML::Node& n, Scenario& sc) {
-  if (!r.map(n, "initial", {"position", "velocity", "yaw_deg", "in_air"})) return false;
-  if (n["in_air"].IsDefined() && !r.boolean(n["in_air"], "initial.in_air", sc.initial_in_air)) {
-    return false;
-  }
-  return r.optVec3(n, "position", "initial", sc.initial_position, kMaxPos) &&
-         r.optVec3(n, "velocity", "initial", sc.initial_velocity, 100) &&
-         r.optNumber(n, "yaw_deg", "initial", sc.initial_yaw_deg, -360, 360);
+  Section s;
+  return r.open(n, "initial", "initial", s) && r.get(s, "in_air", sc.initial_in_air) &&
+         r.get(s, "position", sc.initial_position) && r.get(s, "velocity", sc.initial_velocity) &&
+         r.get(s, "yaw_deg", sc.initial_yaw_deg);
 }
 
+// A waypoint list: its elements' ranges are the schema's "<schema>#..." rows.
 bool readPoint(Reader& r, const YAML::Node& at, const std::string& key, ScenarioWaypoint& wp) {
   if (!at.IsSequence() || (at.size() != 4 && at.size() != 6)) {
     return r.fail(at, key,
                   "a waypoint is [x, y, z, yaw_deg] or [x, y, z, yaw_deg, roll_deg, pitch_deg]" +
                       Reader::sizeNote(at));
   }
+  const ScenarioKey& xyz = schemaKey("waypoints.points[]#x, y, z");
   for (size_t i = 0; i < 3; ++i) {
-    if (!r.number(at[i], Reader::index(key, i), wp.position[i], -kMaxPos, kMaxPos)) return false;
+    if (!r.number(at[i], index(key, i), xyz, wp.position[i])) return false;
   }
-  if (!r.number(at[3], Reader::index(key, 3) + " (yaw_deg)", wp.yaw_deg, -360, 360)) return false;
+  if (!r.number(at[3], index(key, 3) + " (yaw_deg)", schemaKey("waypoints.points[]#yaw_deg"),
+                wp.yaw_deg)) {
+    return false;
+  }
   if (at.size() == 6) {
     wp.has_attitude = true;
-    if (!r.number(at[4], Reader::index(key, 4) + " (roll_deg)", wp.roll_deg, -90, 90) ||
-        !r.number(at[5], Reader::index(key, 5) + " (pitch_deg)", wp.pitch_deg, -90, 90)) {
+    if (!r.number(at[4], index(key, 4) + " (roll_deg)", schemaKey("waypoints.points[]#roll_deg"),
+                  wp.roll_deg) ||
+        !r.number(at[5], index(key, 5) + " (pitch_deg)",
+                  schemaKey("waypoints.points[]#pitch_deg"), wp.pitch_deg)) {
       return false;
     }
   }
@@ -261,35 +359,24 @@ bool readPoint(Reader& r, const YAML::Node& at, const std::string& key, Scenario
 }
 
 bool readWaypoints(Reader& r, const YAML::Node& n, Scenario& sc) {
-  if (!r.map(n, "waypoints", {"acceptance_m", "hold_s", "timeout_s", "points"})) return false;
-  double acceptance = 0.3;
-  double hold = 0;
-  double timeout = 0;
-  if (!r.optNumber(n, "acceptance_m", "waypoints", acceptance, 0, 100, true) ||
-      !r.optNumber(n, "hold_s", "waypoints", hold, 0, kMaxTime) ||
-      !r.optNumber(n, "timeout_s", "waypoints", timeout, 0, kMaxTime)) {
+  Section s;
+  ScenarioWaypoint defaults;
+  if (!r.open(n, "waypoints", "waypoints", s) || !r.get(s, "acceptance_m", defaults.acceptance_m) ||
+      !r.get(s, "hold_s", defaults.hold_s) || !r.get(s, "timeout_s", defaults.timeout_s)) {
     return false;
   }
   const YAML::Node pts = n["points"];
-  if (!pts.IsDefined()) {
-    return r.fail(n, "waypoints.points", "missing (the list of waypoints)");
-  }
   if (!r.sequence(pts, "waypoints.points")) return false;
   for (size_t i = 0; i < pts.size(); ++i) {
     const YAML::Node p = pts[i];
-    const std::string key = Reader::index("waypoints.points", i);
-    ScenarioWaypoint wp;
-    wp.acceptance_m = acceptance;
-    wp.hold_s = hold;
-    wp.timeout_s = timeout;
+    const std::string key = index("waypoints.points", i);
+    ScenarioWaypoint wp = defaults;
     wp.line = Reader::lineOf(p);
     if (p.IsMap()) {
-      if (!r.map(p, key, {"at", "acceptance_m", "hold_s", "timeout_s"})) return false;
-      if (!p["at"].IsDefined()) return r.fail(p, key + ".at", "missing");
-      if (!readPoint(r, p["at"], key + ".at", wp) ||
-          !r.optNumber(p, "acceptance_m", key, wp.acceptance_m, 0, 100, true) ||
-          !r.optNumber(p, "hold_s", key, wp.hold_s, 0, kMaxTime) ||
-          !r.optNumber(p, "timeout_s", key, wp.timeout_s, 0, kMaxTime)) {
+      Section ps;
+      if (!r.open(p, "waypoints.points[]", key, ps) || !readPoint(r, p["at"], key + ".at", wp) ||
+          !r.get(ps, "acceptance_m", wp.acceptance_m) || !r.get(ps, "hold_s", wp.hold_s) ||
+          !r.get(ps, "timeout_s", wp.timeout_s)) {
         return false;
       }
     } else if (!readPoint(r, p, key, wp)) {
@@ -305,16 +392,12 @@ bool readParamChanges(Reader& r, const YAML::Node& n, const ScenarioLoadOptions&
   if (!r.sequence(n, "parameter_changes")) return false;
   for (size_t i = 0; i < n.size(); ++i) {
     const YAML::Node c = n[i];
-    const std::string key = Reader::index("parameter_changes", i);
-    if (!r.map(c, key, {"time_s", "name", "value"})) return false;
-    for (const char* req : {"time_s", "name", "value"}) {
-      if (!c[req].IsDefined()) return r.fail(c, key + "." + req, "missing");
-    }
+    const std::string key = index("parameter_changes", i);
+    Section s;
     ScenarioParamChange pc;
     pc.line = Reader::lineOf(c);
-    if (!r.number(c["time_s"], key + ".time_s", pc.time_s, 0, kMaxTime) ||
-        !r.string(c["name"], key + ".name", pc.name) ||
-        !r.number(c["value"], key + ".value", pc.value, -1e9, 1e9)) {
+    if (!r.open(c, "parameter_changes[]", key, s) || !r.get(s, "time_s", pc.time_s) ||
+        !r.get(s, "name", pc.name) || !r.get(s, "value", pc.value)) {
       return false;
     }
     if (!validParamName(pc.name)) {
@@ -337,24 +420,21 @@ bool readParamChanges(Reader& r, const YAML::Node& n, const ScenarioLoadOptions&
 
 bool readWind(Reader& r, const YAML::Node& n, Scenario& sc) {
   ScenarioWind& w = sc.wind;
-  if (!r.map(n, "wind", {"steady_mps", "turbulence_mps", "turbulence_scale_m", "gusts"}))
-    return false;
-  if (!r.optVec3(n, "steady_mps", "wind", w.steady_mps, 60) ||
-      !r.optNumber(n, "turbulence_mps", "wind", w.turbulence_mps, 0, 30) ||
-      !r.optNumber(n, "turbulence_scale_m", "wind", w.turbulence_scale_m, 0, 10000, true)) {
+  Section s;
+  if (!r.open(n, "wind", "wind", s) || !r.get(s, "steady_mps", w.steady_mps) ||
+      !r.get(s, "turbulence_mps", w.turbulence_mps) ||
+      !r.get(s, "turbulence_scale_m", w.turbulence_scale_m)) {
     return false;
   }
   const YAML::Node g = n["gusts"];
   if (!g.IsDefined()) return true;
   if (!r.sequence(g, "wind.gusts")) return false;
   for (size_t i = 0; i < g.size(); ++i) {
-    const std::string key = Reader::index("wind.gusts", i);
+    Section gs;
     ScenarioGust gust;
-    if (!r.map(g[i], key, {"start_s", "duration_s", "peak_mps"})) return false;
-    if (!g[i]["peak_mps"].IsDefined()) return r.fail(g[i], key + ".peak_mps", "missing");
-    if (!r.optNumber(g[i], "start_s", key, gust.start_s, 0, kMaxTime) ||
-        !r.optNumber(g[i], "duration_s", key, gust.duration_s, 0, kMaxTime, true) ||
-        !r.vec3(g[i]["peak_mps"], key + ".peak_mps", gust.peak_mps, 60)) {
+    if (!r.open(g[i], "wind.gusts[]", index("wind.gusts", i), gs) ||
+        !r.get(gs, "start_s", gust.start_s) || !r.get(gs, "duration_s", gust.duration_s) ||
+        !r.get(gs, "peak_mps", gust.peak_mps)) {
       return false;
     }
     w.gusts.push_back(gust);
@@ -365,26 +445,19 @@ bool readWind(Reader& r, const YAML::Node& n, Scenario& sc) {
 bool readWalls(Reader& r, const YAML::Node& n, Scenario& sc) {
   if (!r.sequence(n, "walls")) return false;
   for (size_t i = 0; i < n.size(); ++i) {
-    const std::string key = Reader::index("walls", i);
-    const YAML::Node w = n[i];
+    const std::string key = index("walls", i);
+    Section s;
     ScenarioWall wall;
-    wall.line = Reader::lineOf(w);
-    if (!r.map(w, key, {"point", "normal", "stiffness_npm", "damping_nspm", "friction"}))
-      return false;
-    for (const char* req : {"point", "normal"}) {
-      if (!w[req].IsDefined()) return r.fail(w, key + "." + req, "missing");
-    }
-    if (!r.vec3(w["point"], key + ".point", wall.point, kMaxPos) ||
-        !r.vec3(w["normal"], key + ".normal", wall.normal, 1e6) ||
-        !r.optNumber(w, "stiffness_npm", key, wall.stiffness_npm, 0, 1e7, true) ||
-        !r.optNumber(w, "damping_nspm", key, wall.damping_nspm, 0, 1e6) ||
-        !r.optNumber(w, "friction", key, wall.friction, 0, 2)) {
+    wall.line = Reader::lineOf(n[i]);
+    if (!r.open(n[i], "walls[]", key, s) || !r.get(s, "point", wall.point) ||
+        !r.get(s, "normal", wall.normal) || !r.get(s, "stiffness_npm", wall.stiffness_npm) ||
+        !r.get(s, "damping_nspm", wall.damping_nspm) || !r.get(s, "friction", wall.friction)) {
       return false;
     }
     const double len = std::sqrt(wall.normal[0] * wall.normal[0] + wall.normal[1] * wall.normal[1] +
                                  wall.normal[2] * wall.normal[2]);
     if (!(len > 1e-9)) {
-      return r.fail(w["normal"], key + ".normal", "must not be the zero vector");
+      return r.fail(n[i]["normal"], key + ".normal", "must not be the zero vector");
     }
     for (double& c : wall.normal) {
       c /= len;
@@ -397,24 +470,16 @@ bool readWalls(Reader& r, const YAML::Node& n, Scenario& sc) {
 bool readForces(Reader& r, const YAML::Node& n, Scenario& sc) {
   if (!r.sequence(n, "external_forces")) return false;
   for (size_t i = 0; i < n.size(); ++i) {
-    const std::string key = Reader::index("external_forces", i);
-    const YAML::Node f = n[i];
+    Section s;
     ScenarioForce force;
-    if (!r.map(f, key, {"start_s", "duration_s", "force_n", "torque_nm", "frame"})) return false;
-    if (!r.optNumber(f, "start_s", key, force.start_s, 0, kMaxTime) ||
-        !r.optNumber(f, "duration_s", key, force.duration_s, 0, kMaxTime, true) ||
-        !r.optVec3(f, "force_n", key, force.force_n, 1e4) ||
-        !r.optVec3(f, "torque_nm", key, force.torque_nm, 1e3)) {
+    std::string frame = "ned";
+    if (!r.open(n[i], "external_forces[]", index("external_forces", i), s) ||
+        !r.get(s, "start_s", force.start_s) || !r.get(s, "duration_s", force.duration_s) ||
+        !r.get(s, "force_n", force.force_n) || !r.get(s, "torque_nm", force.torque_nm) ||
+        !r.choice(s, "frame", frame)) {
       return false;
     }
-    if (f["frame"].IsDefined()) {
-      std::string frame;
-      if (!r.string(f["frame"], key + ".frame", frame)) return false;
-      if (frame != "ned" && frame != "body") {
-        return r.fail(f["frame"], key + ".frame", "must be 'ned' or 'body', got '" + frame + "'");
-      }
-      force.body_frame = frame == "body";
-    }
+    force.body_frame = frame == "body";
     sc.external_forces.push_back(force);
   }
   return true;
@@ -423,18 +488,12 @@ bool readForces(Reader& r, const YAML::Node& n, Scenario& sc) {
 bool readFailures(Reader& r, const YAML::Node& n, Scenario& sc) {
   if (!r.sequence(n, "failures")) return false;
   for (size_t i = 0; i < n.size(); ++i) {
-    const std::string key = Reader::index("failures", i);
-    const YAML::Node f = n[i];
+    Section s;
     ScenarioRotorFailure fail;
-    fail.line = Reader::lineOf(f);
-    if (!r.map(f, key, {"rotor", "time_s", "efficiency"})) return false;
-    for (const char* req : {"rotor", "time_s"}) {
-      if (!f[req].IsDefined()) return r.fail(f, key + "." + req, "missing");
-    }
+    fail.line = Reader::lineOf(n[i]);
     long long rotor = 0;
-    if (!r.integer(f["rotor"], key + ".rotor", rotor, 0, 11) ||
-        !r.number(f["time_s"], key + ".time_s", fail.time_s, 0, kMaxTime) ||
-        !r.optNumber(f, "efficiency", key, fail.efficiency, 0, 1)) {
+    if (!r.open(n[i], "failures[]", index("failures", i), s) || !r.integer(s, "rotor", rotor) ||
+        !r.get(s, "time_s", fail.time_s) || !r.get(s, "efficiency", fail.efficiency)) {
       return false;
     }
     fail.rotor = static_cast<int>(rotor);
@@ -444,26 +503,23 @@ bool readFailures(Reader& r, const YAML::Node& n, Scenario& sc) {
 }
 
 bool readNoise(Reader& r, const YAML::Node& n, Scenario& sc) {
-  ScenarioSensorNoise& s = sc.sensor_noise;
-  if (!r.map(n, "sensor_noise", {"position_m", "velocity_mps", "attitude_deg", "gyro_dps"}))
-    return false;
-  return r.optNumber(n, "position_m", "sensor_noise", s.position_m, 0, 10) &&
-         r.optNumber(n, "velocity_mps", "sensor_noise", s.velocity_mps, 0, 10) &&
-         r.optNumber(n, "attitude_deg", "sensor_noise", s.attitude_deg, 0, 30) &&
-         r.optNumber(n, "gyro_dps", "sensor_noise", s.gyro_dps, 0, 100);
+  ScenarioSensorNoise& noise = sc.sensor_noise;
+  Section s;
+  return r.open(n, "sensor_noise", "sensor_noise", s) &&
+         r.get(s, "position_m", noise.position_m) && r.get(s, "velocity_mps", noise.velocity_mps) &&
+         r.get(s, "attitude_deg", noise.attitude_deg) && r.get(s, "gyro_dps", noise.gyro_dps);
 }
 
 bool readVariants(Reader& r, const YAML::Node& n, const ScenarioLoadOptions& opt, Scenario& sc) {
   if (!r.sequence(n, "variants")) return false;
   std::set<std::string> labels;
   for (size_t i = 0; i < n.size(); ++i) {
-    const std::string key = Reader::index("variants", i);
+    const std::string key = index("variants", i);
     const YAML::Node v = n[i];
+    Section s;
     ScenarioVariant var;
     var.line = Reader::lineOf(v);
-    if (!r.map(v, key, {"label", "parameters"})) return false;
-    if (!v["label"].IsDefined()) return r.fail(v, key + ".label", "missing");
-    if (!r.string(v["label"], key + ".label", var.label)) return false;
+    if (!r.open(v, "variants[]", key, s) || !r.get(s, "label", var.label)) return false;
     const bool label_ok =
         !var.label.empty() && std::all_of(var.label.begin(), var.label.end(), [](char c) {
           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
@@ -477,7 +533,8 @@ bool readVariants(Reader& r, const YAML::Node& n, const ScenarioLoadOptions& opt
       return r.fail(v["label"], key + ".label", "'" + var.label + "' used twice");
     }
     if (v["parameters"].IsDefined() &&
-        !readParamMap(r, v["parameters"], key + ".parameters", opt, var.parameters)) {
+        !readParamMap(r, v["parameters"], key + ".parameters", schemaKey("variants[].parameters"),
+                      opt, var.parameters)) {
       return false;
     }
     sc.variants.push_back(var);
@@ -524,38 +581,26 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
   if (root.IsNull() || !root.IsDefined()) {
     return r.failLine(0, "", "empty scenario (expected a mapping of keys, see docs/scenarios.md)");
   }
-  if (!r.map(root, "",
-             {"name", "description", "airframe", "duration_s", "seed", "log_rate_hz", "initial",
-              "takeoff_alt_m", "land_at_end", "parameters", "parameter_changes", "waypoints",
-              "wind", "walls", "external_forces", "failures", "sensor_noise", "variants"})) {
-    return false;
-  }
-  if (root["name"].IsDefined() && !r.string(root["name"], "name", sc.name)) return false;
-  if (root["description"].IsDefined() &&
-      !r.string(root["description"], "description", sc.description)) {
+  Section s;
+  if (!r.open(root, "", "", s) || !r.get(s, "name", sc.name) ||
+      !r.get(s, "description", sc.description)) {
     return false;
   }
   if (root["airframe"].IsDefined() &&
       !resolveAirframe(r, root["airframe"], base_dir, opt, sc.airframe)) {
     return false;
   }
-  if (!r.optNumber(root, "duration_s", "", sc.duration_s, 0, kMaxTime, true) ||
-      !r.optNumber(root, "log_rate_hz", "", sc.log_rate_hz, 0, 10000, true) ||
-      !r.optNumber(root, "takeoff_alt_m", "", sc.takeoff_alt_m, 0, 1000)) {
+  long long seed = static_cast<long long>(sc.seed);
+  if (!r.get(s, "duration_s", sc.duration_s) || !r.get(s, "log_rate_hz", sc.log_rate_hz) ||
+      !r.get(s, "takeoff_alt_m", sc.takeoff_alt_m) || !r.integer(s, "seed", seed) ||
+      !r.get(s, "land_at_end", sc.land_at_end)) {
     return false;
   }
-  if (root["seed"].IsDefined()) {
-    long long seed = 0;
-    if (!r.integer(root["seed"], "seed", seed, 0, (1LL << 53))) return false;
-    sc.seed = static_cast<uint64_t>(seed);
-  }
-  if (root["land_at_end"].IsDefined() &&
-      !r.boolean(root["land_at_end"], "land_at_end", sc.land_at_end)) {
-    return false;
-  }
+  sc.seed = static_cast<uint64_t>(seed);
   if (root["initial"].IsDefined() && !readInitial(r, root["initial"], sc)) return false;
   if (root["parameters"].IsDefined() &&
-      !readParamMap(r, root["parameters"], "parameters", opt, sc.parameters)) {
+      !readParamMap(r, root["parameters"], "parameters", schemaKey("parameters"), opt,
+                    sc.parameters)) {
     return false;
   }
   if (root["parameter_changes"].IsDefined() &&
@@ -591,9 +636,9 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
 
 }  // namespace
 
-Result parseScenario(const std::string& yaml_text, const std::string& file_label,
-                     const std::string& base_dir, Scenario& out, std::string& error,
-                     const ScenarioLoadOptions& options) {
+bool parseScenario(const std::string& yaml_text, const std::string& file_label,
+                   const std::string& base_dir, Scenario& out, std::string& error,
+                   const ScenarioLoadOptions& options) {
   Reader r(file_label);
   YAML::Node root;
   try {
@@ -601,7 +646,7 @@ Result parseScenario(const std::string& yaml_text, const std::string& file_label
   } catch (const YAML::Exception& e) {
     error = file_label + ":" + std::to_string(e.mark.line + 1) + ":" +
             std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg;
-    return Result::failure("invalid scenario");
+    return false;
   }
   Scenario sc;
   sc.path = file_label;
@@ -616,18 +661,18 @@ Result parseScenario(const std::string& yaml_text, const std::string& file_label
   }
   if (!ok) {
     error = r.error();
-    return Result::failure("invalid scenario");
+    return false;
   }
   out = std::move(sc);
-  return Result::success();
+  return true;
 }
 
-Result loadScenario(const std::string& path, Scenario& out, std::string& error,
-                    const ScenarioLoadOptions& options) {
+bool loadScenario(const std::string& path, Scenario& out, std::string& error,
+                  const ScenarioLoadOptions& options) {
   std::ifstream f(path, std::ios::binary);
   if (!f) {
     error = path + ": cannot read scenario file";
-    return Result::failure("cannot read scenario");
+    return false;
   }
   std::stringstream ss;
   ss << f.rdbuf();

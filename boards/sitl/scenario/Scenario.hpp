@@ -1,6 +1,7 @@
 // SITL scenario files (YAML): one flight, described in docs/scenarios.md (every key, unit, default
-// and range). loadScenario validates the whole file before anything flies; an error names the file,
-// the line and the key path, e.g. "wall.yaml:14: walls[0].normal: must not be the zero vector".
+// and range, generated from the table in ScenarioSchema.cpp). loadScenario validates the whole file
+// before anything flies; an error names the file, the line and the key path, e.g.
+// "wall.yaml:14: walls[0].normal: must not be the zero vector".
 //
 // Units: metres, seconds, newtons, NED frame; angles in degrees in the file (as PX4's user-facing
 // parameters) and in the *_deg fields here. The runner converts to radians with degToRad.
@@ -11,8 +12,6 @@
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "fullact/common/math.hpp"
 
 namespace fullact::sitl {
 
@@ -139,14 +138,14 @@ struct ScenarioLoadOptions {
   std::function<bool(const std::string& name, double value, std::string& why)> check_parameter;
 };
 
-// Loads and validates a scenario file. On failure `out` is left unchanged and `error` says what and
-// where; the Result's static message is "invalid scenario" or "cannot read scenario".
-Result loadScenario(const std::string& path, Scenario& out, std::string& error,
-                    const ScenarioLoadOptions& options = {});
+// Loads and validates a scenario file (keys, defaults and ranges: ScenarioSchema.hpp). On failure
+// `out` is left unchanged and `error` says what and where.
+[[nodiscard]] bool loadScenario(const std::string& path, Scenario& out, std::string& error,
+                                const ScenarioLoadOptions& options = {});
 
 // The same from text; `file_label` names the source in messages, `base_dir` resolves the airframe.
-Result parseScenario(const std::string& yaml_text, const std::string& file_label,
-                     const std::string& base_dir, Scenario& out, std::string& error,
-                     const ScenarioLoadOptions& options = {});
+[[nodiscard]] bool parseScenario(const std::string& yaml_text, const std::string& file_label,
+                                 const std::string& base_dir, Scenario& out, std::string& error,
+                                 const ScenarioLoadOptions& options = {});
 
 }  // namespace fullact::sitl

@@ -25,7 +25,7 @@ Scenario shipped(const std::string& name) {
   Scenario sc;
   std::string error;
   const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" + name + ".yaml";
-  EXPECT_TRUE(loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR)).ok) << error;
+  EXPECT_TRUE(loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) << error;
   return sc;
 }
 

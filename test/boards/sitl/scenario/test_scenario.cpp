@@ -53,7 +53,7 @@ struct Parsed {
 Parsed parse(const std::string& text, const ScenarioLoadOptions& opt = noAirframeCheck()) {
   Parsed p;
   p.sc.name = "untouched";
-  p.ok = parseScenario(text, "t.yaml", "/nonexistent", p.sc, p.error, opt).ok;
+  p.ok = parseScenario(text, "t.yaml", "/nonexistent", p.sc, p.error, opt);
   return p;
 }
 
@@ -345,7 +345,7 @@ TEST(Scenario, AirframeResolution) {
   std::ofstream(file) << "airframe: ../frame.params\n";
   Scenario sc;
   std::string err;
-  ASSERT_TRUE(loadScenario(file, sc, err).ok) << err;
+  ASSERT_TRUE(loadScenario(file, sc, err)) << err;
   EXPECT_EQ(fs::path(sc.airframe), fs::weakly_canonical(dir / "frame.params"));
   EXPECT_EQ(sc.path, file);
   EXPECT_EQ(sc.name, "s");
@@ -354,23 +354,21 @@ TEST(Scenario, AirframeResolution) {
   std::ofstream(file) << "airframe: boards/airframes/paper_hexa.params\n";
   ScenarioLoadOptions o;
   o.repo_root = kRepo;
-  ASSERT_TRUE(loadScenario(file, sc, err, o).ok) << err;
+  ASSERT_TRUE(loadScenario(file, sc, err, o)) << err;
   EXPECT_EQ(fs::path(sc.airframe),
             fs::weakly_canonical(kRepo + "/boards/airframes/paper_hexa.params"));
 
   // Nowhere: an error naming the key, the line and where it looked; the output unchanged.
   std::ofstream(file) << "duration_s: 3\nairframe: missing.params\n";
   sc.name = "kept";
-  EXPECT_FALSE(loadScenario(file, sc, err, o).ok);
+  EXPECT_FALSE(loadScenario(file, sc, err, o));
   EXPECT_NE(err.find("s.yaml:2: airframe: file 'missing.params' not found (looked at "),
             std::string::npos)
       << err;
   EXPECT_EQ(sc.name, "kept");
 
-  const auto r = loadScenario((dir / "none.yaml").string(), sc, err);
-  EXPECT_FALSE(r.ok);
-  EXPECT_STREQ(r.message, "cannot read scenario");
-  EXPECT_NE(err.find("cannot read scenario file"), std::string::npos);
+  EXPECT_FALSE(loadScenario((dir / "none.yaml").string(), sc, err));
+  EXPECT_NE(err.find("none.yaml: cannot read scenario file"), std::string::npos) << err;
   fs::remove_all(dir);
 }
 
@@ -384,7 +382,7 @@ TEST(Scenario, ShippedFilesLoadAndCheckAgainstTheParameterTable) {
     Scenario sc;
     std::string err;
     const std::string path = kScenarios + "/" + n + ".yaml";
-    ASSERT_TRUE(loadScenario(path, sc, err, o).ok) << err;
+    ASSERT_TRUE(loadScenario(path, sc, err, o)) << err;
     EXPECT_EQ(sc.name, n);
     EXPECT_FALSE(sc.waypoints.empty()) << n;
     EXPECT_EQ(fs::path(sc.airframe),
@@ -405,7 +403,7 @@ TEST(Scenario, PaperScenarioIsThePapers) {
   o.repo_root = kRepo;
   Scenario sc;
   std::string err;
-  ASSERT_TRUE(loadScenario(kScenarios + "/paper_waypoints.yaml", sc, err, o).ok) << err;
+  ASSERT_TRUE(loadScenario(kScenarios + "/paper_waypoints.yaml", sc, err, o)) << err;
   ASSERT_EQ(sc.waypoints.size(), 2u);
   EXPECT_EQ(sc.waypoints[0].position, (ScenarioVec3{2, 2, -4}));
   EXPECT_EQ(sc.waypoints[0].yaw_deg, 0);
@@ -423,7 +421,7 @@ TEST(Scenario, PaperScenarioIsThePapers) {
   }
 
   Scenario ft;
-  ASSERT_TRUE(loadScenario(kScenarios + "/fixed_tilt_gusts.yaml", ft, err, o).ok) << err;
+  ASSERT_TRUE(loadScenario(kScenarios + "/fixed_tilt_gusts.yaml", ft, err, o)) << err;
   bool tilt_75 = false;
   for (const auto& p : ft.parameters) {
     tilt_75 = tilt_75 || (p.name == "FA_TILT_ANG" && p.value == 7.5);
@@ -433,7 +431,7 @@ TEST(Scenario, PaperScenarioIsThePapers) {
   EXPECT_GT(ft.wind.turbulence_mps, 0);
 
   Scenario wall;
-  ASSERT_TRUE(loadScenario(kScenarios + "/wall_contact.yaml", wall, err, o).ok) << err;
+  ASSERT_TRUE(loadScenario(kScenarios + "/wall_contact.yaml", wall, err, o)) << err;
   ASSERT_EQ(wall.walls.size(), 1u);
   EXPECT_EQ(wall.walls[0].normal, (ScenarioVec3{-1, 0, 0}));
   EXPECT_DOUBLE_EQ(wall.walls[0].point[0], 3);
@@ -442,7 +440,7 @@ TEST(Scenario, PaperScenarioIsThePapers) {
   EXPECT_GT(wall.waypoints[1].timeout_s, 0);
 
   Scenario thr;
-  ASSERT_TRUE(loadScenario(kScenarios + "/thrust_methods.yaml", thr, err, o).ok) << err;
+  ASSERT_TRUE(loadScenario(kScenarios + "/thrust_methods.yaml", thr, err, o)) << err;
   ASSERT_EQ(thr.variants.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(thr.variants[i].parameters[0].name, "FA_THR_MODE");
@@ -465,7 +463,7 @@ TEST(Scenario, DocumentationExampleLoads) {
   o.check_parameter = tableCheck;
   Scenario sc;
   std::string err;
-  ASSERT_TRUE(parseScenario(yaml, "docs/scenarios.md", kScenarios, sc, err, o).ok) << err;
+  ASSERT_TRUE(parseScenario(yaml, "docs/scenarios.md", kScenarios, sc, err, o)) << err;
   EXPECT_EQ(sc.name, "switch_mid_flight");
   ASSERT_EQ(sc.parameter_changes.size(), 1u);
   EXPECT_EQ(sc.parameter_changes[0].value, 2);
