@@ -1,9 +1,9 @@
 #include "eval_setpoint.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
-#include <stdexcept>
+#include <vector>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
@@ -15,127 +15,167 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& why) { throw std::invalid_argument(why); }
+std::string quoted(const char* key) { return std::string("\"") + key + "\""; }
 
-float number(const json& req, const char* key, float fallback, float lo, float hi) {
+bool number(const json& req, const char* key, float fallback, float lo, float hi, float& out,
+            std::string& why) {
   if (!req.contains(key)) {
-    return fallback;
+    out = fallback;
+    return true;
   }
-  const json& v = req.at(key);
+  const json& v = req[key];
   if (!v.is_number()) {
-    fail(std::string("\"") + key + "\" must be a number");
+    why = quoted(key) + " must be a number";
+    return false;
   }
   const double d = v.get<double>();
   if (!std::isfinite(d) || d < lo || d > hi) {
-    fail(std::string("\"") + key + "\" must be finite and within [" + std::to_string(lo) + ", " +
-         std::to_string(hi) + "]");
+    why = quoted(key) + " must be finite and within [" + std::to_string(lo) + ", " +
+          std::to_string(hi) + "]";
+    return false;
   }
-  return static_cast<float>(d);
+  out = static_cast<float>(d);
+  return true;
 }
 
 template <int N>
-Eigen::Matrix<float, N, 1> vector(const json& req, const char* key) {
-  const json& v = req.at(key);
+bool vector(const json& req, const char* key, Eigen::Matrix<float, N, 1>& out, std::string& why) {
+  const json& v = req[key];
   if (!v.is_array() || v.size() != N) {
-    fail(std::string("\"") + key + "\" must be an array of " + std::to_string(N) + " numbers");
+    why = quoted(key) + " must be an array of " + std::to_string(N) + " numbers";
+    return false;
   }
-  Eigen::Matrix<float, N, 1> out;
   for (int i = 0; i < N; ++i) {
-    if (!v[static_cast<size_t>(i)].is_number() ||
-        !std::isfinite(v[static_cast<size_t>(i)].get<double>())) {
-      fail(std::string("\"") + key + "\" must hold finite numbers");
+    const json& e = v[static_cast<size_t>(i)];
+    if (!e.is_number() || !std::isfinite(e.get<double>())) {
+      why = quoted(key) + " must hold finite numbers";
+      return false;
     }
-    out[i] = v[static_cast<size_t>(i)].get<float>();
+    out[i] = e.get<float>();
+  }
+  return true;
+}
+
+// The value among `values` whose name is the request's string; the names are the library's
+// toString() ones, so the tool and the logs spell a strategy alike.
+template <typename Enum>
+bool choice(const json& req, const char* key, Enum fallback, const std::vector<Enum>& values,
+            const char* (*name)(Enum), Enum& out, std::string& why) {
+  if (!req.contains(key)) {
+    out = fallback;
+    return true;
+  }
+  const json& v = req[key];
+  std::string valid;
+  for (const Enum e : values) {
+    if (v.is_string() && v.get<std::string>() == name(e)) {
+      out = e;
+      return true;
+    }
+    valid += (valid.empty() ? "" : ", ") + std::string(name(e));
+  }
+  why = quoted(key) + " must be one of: " + valid;
+  return false;
+}
+
+template <typename Enum>
+std::vector<Enum> allValues(int count) {
+  std::vector<Enum> out;
+  for (int i = 0; i < count; ++i) {
+    out.push_back(static_cast<Enum>(i));
   }
   return out;
 }
 
-template <typename Enum>
-Enum choice(const json& req, const char* key, Enum fallback, const std::map<std::string, Enum>& names) {
-  if (!req.contains(key)) {
-    return fallback;
-  }
-  const json& v = req.at(key);
-  if (v.is_string()) {
-    const auto it = names.find(v.get<std::string>());
-    if (it != names.end()) {
-      return it->second;
-    }
-  }
-  std::string valid;
-  for (const auto& [name, value] : names) {
-    valid += (valid.empty() ? "" : ", ") + name;
-  }
-  fail(std::string("\"") + key + "\" must be one of: " + valid);
+// Full-pose needs a 6-D pose setpoint, which a request line has no key for.
+std::vector<AttitudeStrategy> lineStrategies() {
+  std::vector<AttitudeStrategy> out = allValues<AttitudeStrategy>(kAttitudeStrategyCount);
+  out.erase(std::remove(out.begin(), out.end(), AttitudeStrategy::FullPose), out.end());
+  return out;
+}
+
+// FA_PROJ_AXES has no name in the library; these are docs/eval.md's.
+const char* projectionName(ProjectionAxes p) {
+  return p == ProjectionAxes::Setpoint ? "setpoint" : "current";
 }
 
 json array(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
 
-json evalSetpoint(const json& req) {
+bool evalSetpoint(const json& req, json& out, std::string& why) {
   static const std::set<std::string> known = {"mode", "thrust", "yaw", "q", "lat_max",
                                               "tilt_angle", "tilt_dir", "roll", "pitch",
                                               "thr_mode", "hover", "proj"};
   if (!req.is_object()) {
-    fail("each line must be a JSON object");
+    why = "each line must be a JSON object";
+    return false;
   }
   for (const auto& item : req.items()) {
     if (known.count(item.key()) == 0) {
-      fail("unknown key \"" + item.key() + "\"");
+      why = "unknown key \"" + item.key() + "\"";
+      return false;
     }
   }
   if (!req.contains("thrust")) {
-    fail("missing key \"thrust\"");
+    why = "missing key \"thrust\"";
+    return false;
   }
 
   AttitudeSetpointParams ap;
-  ap.strategy = choice<AttitudeStrategy>(req, "mode", AttitudeStrategy::FullTilt,
-                                         {{"full_tilt", AttitudeStrategy::FullTilt},
-                                          {"min_tilt", AttitudeStrategy::MinimumTilt},
-                                          {"zero_tilt", AttitudeStrategy::ZeroTilt},
-                                          {"fixed_tilt", AttitudeStrategy::FixedTilt},
-                                          {"fixed_attitude", AttitudeStrategy::FixedAttitude}});
-  ap.tilt_angle = number(req, "tilt_angle", 0.f, 0.f, kPi / 2.f);
-  ap.tilt_direction = number(req, "tilt_dir", 0.f, -kPi, kPi);
-  ap.roll = number(req, "roll", 0.f, -kPi / 2.f, kPi / 2.f);
-  ap.pitch = number(req, "pitch", 0.f, -kPi / 2.f, kPi / 2.f);
-
   ThrustSetpointParams tp;
-  tp.strategy = choice<ThrustStrategy>(req, "thr_mode", ThrustStrategy::KeepVertical,
-                                       {{"rotate", ThrustStrategy::RotateOnly},
-                                        {"keep_vertical", ThrustStrategy::KeepVertical},
-                                        {"keep_direction", ThrustStrategy::KeepDirection}});
-  tp.projection = choice<ProjectionAxes>(req, "proj", ProjectionAxes::Current,
-                                         {{"current", ProjectionAxes::Current},
-                                          {"setpoint", ProjectionAxes::Setpoint}});
-  tp.hover_thrust = number(req, "hover", 0.5f, 1e-6f, 1.f);
-
-  LateralThrustLimit limit;
-  limit.setConstant(number(req, "lat_max", 0.2f, 0.f, 10.f));
-
+  float lat_max = 0.f;
   AttitudeSetpointInput in;
-  in.thrust_ned = vector<3>(req, "thrust");
-  in.yaw = number(req, "yaw", 0.f, -1e6f, 1e6f);
+  const auto toStringAtt = static_cast<const char* (*)(AttitudeStrategy)>(&toString);
+  const auto toStringThr = static_cast<const char* (*)(ThrustStrategy)>(&toString);
+  if (!choice(req, "mode", AttitudeStrategy::FullTilt, lineStrategies(), toStringAtt, ap.strategy,
+              why) ||
+      !number(req, "tilt_angle", 0.f, 0.f, kPi / 2.f, ap.tilt_angle, why) ||
+      !number(req, "tilt_dir", 0.f, -kPi, kPi, ap.tilt_direction, why) ||
+      !number(req, "roll", 0.f, -kPi / 2.f, kPi / 2.f, ap.roll, why) ||
+      !number(req, "pitch", 0.f, -kPi / 2.f, kPi / 2.f, ap.pitch, why) ||
+      !choice(req, "thr_mode", ThrustStrategy::KeepVertical,
+              allValues<ThrustStrategy>(kThrustStrategyCount), toStringThr, tp.strategy, why) ||
+      !choice(req, "proj", ProjectionAxes::Current,
+              {ProjectionAxes::Current, ProjectionAxes::Setpoint}, &projectionName, tp.projection,
+              why) ||
+      !number(req, "hover", 0.5f, 1e-6f, 1.f, tp.hover_thrust, why) ||
+      !number(req, "lat_max", 0.2f, 0.f, 10.f, lat_max, why) ||
+      !vector<3>(req, "thrust", in.thrust_ned, why) ||
+      !number(req, "yaw", 0.f, -1e6f, 1e6f, in.yaw, why)) {
+    return false;
+  }
   if (req.contains("q")) {
-    const Eigen::Vector4f q = vector<4>(req, "q");
+    Eigen::Vector4f q;
+    if (!vector<4>(req, "q", q, why)) {
+      return false;
+    }
     if (q.norm() < 1e-3f) {
-      fail("\"q\" must be a non-zero quaternion [w, x, y, z]");
+      why = "\"q\" must be a non-zero quaternion [w, x, y, z]";
+      return false;
     }
     in.q_current = Quat(q[0], q[1], q[2], q[3]).normalized();
   }
+  LateralThrustLimit limit;
+  limit.setConstant(lat_max);
 
   // Steady state: the generators run once with transitions off (a fresh generator has no history).
   AttitudeSetpointGenerator att;
   ThrustSetpointGenerator thr;
-  if (const Result r = att.setParams(ap); !r) fail(r.message);
-  if (const Result r = thr.setParams(tp); !r) fail(r.message);
+  if (const Result r = att.setParams(ap); !r) {
+    why = r.message;
+    return false;
+  }
+  if (const Result r = thr.setParams(tp); !r) {
+    why = r.message;
+    return false;
+  }
   att.setLateralLimit(&limit);
   thr.setLateralLimit(&limit);
   const AttitudeSetpoint a = att.update(in);
   const ThrustSetpoint t = thr.update(in.thrust_ned, a.q, in.q_current);
 
-  json out;
+  out = json::object();
   out["q_sp"] = json::array({a.q.w(), a.q.x(), a.q.y(), a.q.z()});
   out["thrust_body"] = array(t.thrust_body);
   const Tilt tilt = a.tilt();
@@ -144,20 +184,26 @@ json evalSetpoint(const json& req) {
   out["lateral_bounded"] = (t.flags & kThrLateralBounded) != 0;
   out["lateral"] = t.lateral;
   out["euler"] = array(a.euler());
-  return out;
+  return true;
 }
 
 std::string evalLine(const std::string& line) {
+  // nlohmann::json reports malformed text (and, on output, invalid UTF-8) by throwing: caught here,
+  // where the library is called.
+  json req;
   try {
-    const json req = json::parse(line);
-    if (req.is_object() && req.contains("op")) {
-      return evalAllocationOp(req).dump();
-    }
-    return evalSetpoint(req).dump();
+    req = json::parse(line);
   } catch (const json::exception& e) {
     return json{{"error", std::string("malformed JSON: ") + e.what()}}.dump();
-  } catch (const std::exception& e) {
-    return json{{"error", e.what()}}.dump();
+  }
+  json out;
+  std::string why;
+  const bool ok = (req.is_object() && req.contains("op")) ? evalAllocationOp(req, out, why)
+                                                          : evalSetpoint(req, out, why);
+  try {
+    return ok ? out.dump() : json{{"error", why}}.dump();
+  } catch (const json::exception& e) {
+    return json{{"error", std::string("cannot write the answer: ") + e.what()}}.dump();
   }
 }
 

@@ -6,12 +6,13 @@
 
 namespace fullact::eval {
 
-// Steady-state Attitude + Thrust Setpoint Generator evaluation of one request object. Throws
-// std::invalid_argument with a message naming the key on bad input.
-nlohmann::json evalSetpoint(const nlohmann::json& request);
+// Steady-state Attitude + Thrust Setpoint Generator evaluation of one request object into `out`;
+// false with `why` naming the key on bad input.
+[[nodiscard]] bool evalSetpoint(const nlohmann::json& request, nlohmann::json& out,
+                                std::string& why);
 
-// One input line to one output line: dispatches on "op", and turns every error (malformed JSON,
-// bad key or value) into {"error": "..."}. Never throws.
+// One input line to one output line: dispatches on "op", and answers every error (malformed JSON,
+// bad key or value) with {"error": "..."}.
 std::string evalLine(const std::string& line);
 
 }  // namespace fullact::eval

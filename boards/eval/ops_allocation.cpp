@@ -1,9 +1,7 @@
 #include "ops_allocation.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <map>
 
 #include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
@@ -13,86 +11,100 @@ namespace fullact::eval {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& why) { throw std::invalid_argument(why); }
-
 struct Airframe {
   Effectiveness effectiveness;
   int method{static_cast<int>(AllocationMethod::Prioritized)};
   int priority{0};
 };
 
+std::string quoted(const char* key) { return std::string("\"") + key + "\""; }
+
 // Airframes are read once per path: a batch of lines usually reuses one file.
-const Airframe& airframe(const nlohmann::json& line) {
+const Airframe* airframe(const nlohmann::json& line, std::string& why) {
   static std::map<std::string, Airframe> cache;
   if (!line.contains("airframe") || !line["airframe"].is_string()) {
-    fail("\"airframe\" must be a file name (string)");
+    why = "\"airframe\" must be a file name (string)";
+    return nullptr;
   }
   const std::string path = line["airframe"].get<std::string>();
   const auto it = cache.find(path);
   if (it != cache.end()) {
-    return it->second;
+    return &it->second;
   }
-  const ParameterStore params = readAirframeParams(path);
+  ParameterStore params;
+  AirframeGeometry geometry;
+  if (!readAirframeParams(path, params, why) || !readAirframeFile(path, geometry, why)) {
+    return nullptr;
+  }
   Airframe a;
-  const Result r = a.effectiveness.setGeometry(readAirframeFile(path));
-  if (!r) {
-    fail(path + ": " + r.message);
+  if (const Result r = a.effectiveness.setGeometry(geometry); !r) {
+    why = path + ": " + r.message;
+    return nullptr;
   }
   a.method = params.getInt(ParamId::CA_METHOD);
   a.priority = params.getInt(ParamId::CA_PRIO);
-  return cache.emplace(path, a).first->second;
+  return &cache.emplace(path, a).first->second;
 }
 
-Vec3 vec3(const nlohmann::json& line, const char* key) {
+bool vec3(const nlohmann::json& line, const char* key, Vec3& out, std::string& why) {
   if (!line.contains(key)) {
-    fail(std::string("missing \"") + key + "\"");
+    why = "missing " + quoted(key);
+    return false;
   }
   const auto& v = line[key];
   if (!v.is_array() || v.size() != 3) {
-    fail(std::string("\"") + key + "\" must be an array of 3 numbers");
+    why = quoted(key) + " must be an array of 3 numbers";
+    return false;
   }
-  Vec3 out;
   for (int i = 0; i < 3; ++i) {
     if (!v[static_cast<size_t>(i)].is_number()) {
-      fail(std::string("\"") + key + "\" must be an array of 3 numbers");
+      why = quoted(key) + " must be an array of 3 numbers";
+      return false;
     }
     out(i) = v[static_cast<size_t>(i)].get<float>();
     if (!std::isfinite(out(i))) {
-      fail(std::string("\"") + key + "\" must be finite");
+      why = quoted(key) + " must be finite";
+      return false;
     }
   }
-  return out;
+  return true;
 }
 
-double number(const nlohmann::json& line, const char* key) {
+bool number(const nlohmann::json& line, const char* key, double& out, std::string& why) {
   if (!line.contains(key) || !line[key].is_number()) {
-    fail(std::string("\"") + key + "\" must be a number");
+    why = quoted(key) + " must be a number";
+    return false;
   }
-  const double v = line[key].get<double>();
-  if (!std::isfinite(v)) {
-    fail(std::string("\"") + key + "\" must be finite");
+  out = line[key].get<double>();
+  if (!std::isfinite(out)) {
+    why = quoted(key) + " must be finite";
+    return false;
   }
-  return v;
+  return true;
 }
 
-AllocationMethod methodOf(const nlohmann::json& line, int file_default) {
+bool methodOf(const nlohmann::json& line, int file_default, AllocationMethod& out,
+              std::string& why) {
   if (!line.contains("method")) {
-    return static_cast<AllocationMethod>(file_default);
+    out = static_cast<AllocationMethod>(file_default);
+    return true;
   }
   if (!line["method"].is_string()) {
-    fail("\"method\" must be a string");
+    why = "\"method\" must be a string";
+    return false;
   }
   const std::string m = line["method"].get<std::string>();
   if (m == "prioritized" || m == "prioritised") {
-    return AllocationMethod::Prioritized;
+    out = AllocationMethod::Prioritized;
+  } else if (m == "pinv_clip") {
+    out = AllocationMethod::PseudoInverseClip;
+  } else if (m == "sequential_desaturation") {
+    out = AllocationMethod::SequentialDesaturation;
+  } else {
+    why = "unknown \"method\" '" + m + "' (prioritized, pinv_clip, sequential_desaturation)";
+    return false;
   }
-  if (m == "pinv_clip") {
-    return AllocationMethod::PseudoInverseClip;
-  }
-  if (m == "sequential_desaturation") {
-    return AllocationMethod::SequentialDesaturation;
-  }
-  fail("unknown \"method\" '" + m + "' (prioritized, pinv_clip, sequential_desaturation)");
+  return true;
 }
 
 nlohmann::json array3(const Vec3& v) {
@@ -102,63 +114,88 @@ nlohmann::json array3(const Vec3& v) {
 
 }  // namespace
 
-ParameterStore readAirframeParams(const std::string& path) {
+bool readAirframeParams(const std::string& path, ParameterStore& out, std::string& why) {
   ParameterStore store;
   const board::ParamFileResult r = board::loadParamFile(store, path);
   if (!r.ok) {
-    fail(r.error);
+    why = r.error;
+    return false;
   }
-  return store;
+  out = store;
+  return true;
 }
 
-AirframeGeometry readAirframeFile(const std::string& path) {
-  ParameterStore store = readAirframeParams(path);
-  AirframeGeometry g;
-  const Result r = geometryFromParameters(&ParameterStore::lookup, &store, g);
-  if (!r) {
-    fail(path + ": " + r.message);
+bool readAirframeFile(const std::string& path, AirframeGeometry& out, std::string& why) {
+  ParameterStore store;
+  if (!readAirframeParams(path, store, why)) {
+    return false;
   }
-  return g;
+  AirframeGeometry g;
+  if (const Result r = geometryFromParameters(&ParameterStore::lookup, &store, g); !r) {
+    why = path + ": " + r.message;
+    return false;
+  }
+  out = g;
+  return true;
 }
 
 bool isAllocationOp(const std::string& op) { return op == "allocate" || op == "lateral_limit"; }
 
-nlohmann::json evalAllocationOp(const nlohmann::json& line) {
+bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out, std::string& why) {
   if (!line.is_object() || !line.contains("op") || !line["op"].is_string()) {
-    fail("\"op\" must be a string");
+    why = "\"op\" must be a string";
+    return false;
   }
   const std::string op = line["op"].get<std::string>();
-  const Airframe& af = airframe(line);
-  const Effectiveness& eff = af.effectiveness;
+  const Airframe* af = airframe(line, why);
+  if (af == nullptr) {
+    return false;
+  }
+  const Effectiveness& eff = af->effectiveness;
   const float fmax = eff.maxThrust();
   const float tscale = eff.torqueScale();
   if (op == "allocate") {
-    const Vec3 force = vec3(line, "force_N");
-    const Vec3 moment = vec3(line, "moment_Nm");
+    Vec3 force;
+    Vec3 moment;
+    AllocationMethod method;
+    if (!vec3(line, "force_N", force, why) || !vec3(line, "moment_Nm", moment, why) ||
+        !methodOf(line, af->method, method, why)) {
+      return false;
+    }
     ControlAllocator alloc;
-    alloc.setEffectiveness(eff);
-    alloc.setMethod(methodOf(line, af.method));
-    if (!alloc.setPriority(static_cast<int32_t>(af.priority))) {
-      fail("CA_PRIO of the airframe out of range");
+    if (const Result r = alloc.setEffectiveness(eff); !r) {
+      why = std::string("effectiveness: ") + r.message;
+      return false;
+    }
+    alloc.setMethod(method);
+    if (!alloc.setPriority(static_cast<int32_t>(af->priority))) {
+      why = "CA_PRIO of the airframe out of range";
+      return false;
     }
     const AllocationOutput o = alloc.allocate(moment / tscale, force / fmax);
     nlohmann::json u = nlohmann::json::array();
     for (int i = 0; i < o.count; ++i) {
       u.push_back(static_cast<double>(o.u[static_cast<size_t>(i)]));
     }
-    return {{"u", u},
-            {"force_N", array3(o.thrust_achieved * fmax)},
-            {"moment_Nm", array3(o.torque_achieved * tscale)},
-            {"saturated", o.saturated}};
+    out = {{"u", u},
+           {"force_N", array3(o.thrust_achieved * fmax)},
+           {"moment_Nm", array3(o.torque_achieved * tscale)},
+           {"saturated", o.saturated}};
+    return true;
   }
   if (op == "lateral_limit") {
-    const double normal = number(line, "normal_force_N");
-    const double dir = number(line, "direction");
+    double normal = 0.0;
+    double dir = 0.0;
+    if (!number(line, "normal_force_N", normal, why) || !number(line, "direction", dir, why)) {
+      return false;
+    }
     const float v = attainableLateralThrust(eff, static_cast<float>(dir),
                                             static_cast<float>(normal) / fmax);
-    return {{"lateral_max_N", static_cast<double>(v * fmax)}};
+    out = {{"lateral_max_N", static_cast<double>(v * fmax)}};
+    return true;
   }
-  fail("unknown \"op\" '" + op + "' (allocate, lateral_limit)");
+  why = "unknown \"op\" '" + op + "' (allocate, lateral_limit)";
+  return false;
 }
 
 }  // namespace fullact::eval

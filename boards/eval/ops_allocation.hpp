@@ -6,7 +6,6 @@
 //     -> {"lateral_max_N": v}
 #pragma once
 
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,18 +14,21 @@
 
 namespace fullact::eval {
 
-// The parameters of an airframe file (QGroundControl .params, read by boards/common), all or nothing.
-// Throws std::invalid_argument with the loader's "path:line: problem" message.
-ParameterStore readAirframeParams(const std::string& path);
+// The parameters of an airframe file (QGroundControl .params, read by boards/common), all or
+// nothing; false with the loader's "path:line: problem" message.
+[[nodiscard]] bool readAirframeParams(const std::string& path, ParameterStore& out,
+                                      std::string& why);
 
-// The airframe geometry of a .params file (CA_* parameters), validated. Throws std::invalid_argument.
-AirframeGeometry readAirframeFile(const std::string& path);
+// The airframe geometry of a .params file (CA_* parameters), validated; false with the problem.
+[[nodiscard]] bool readAirframeFile(const std::string& path, AirframeGeometry& out,
+                                    std::string& why);
 
 // True for the "op" values handled here.
 bool isAllocationOp(const std::string& op);
 
-// Evaluates one "allocate" or "lateral_limit" line. Throws std::invalid_argument with a message
-// naming the key on bad input.
-nlohmann::json evalAllocationOp(const nlohmann::json& line);
+// Evaluates one "allocate" or "lateral_limit" line into `out`; false with `why` naming the key on
+// bad input.
+[[nodiscard]] bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out,
+                                    std::string& why);
 
 }  // namespace fullact::eval

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 #include <fstream>
-#include <stdexcept>
+#include <string>
 
 #include "ops_allocation.hpp"
 
@@ -20,18 +20,23 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 }
 
 std::string errorOf(const json& line) {
-  try {
-    fullact::eval::evalAllocationOp(line);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  json out;
+  std::string why;
+  EXPECT_FALSE(fullact::eval::evalAllocationOp(line, out, why)) << line.dump();
+  return why;
+}
+
+json answer(const json& line) {
+  json out;
+  std::string why;
+  EXPECT_TRUE(fullact::eval::evalAllocationOp(line, out, why)) << why;
+  return out;
 }
 
 }  // namespace
 
 TEST(OpsAllocation, AllocateHoverAndLateral) {
-  const json out = fullact::eval::evalAllocationOp(
+  const json out = answer(
       {{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0, -72.83}}, {"moment_Nm", {0, 0, 0}}});
   ASSERT_EQ(out["u"].size(), 6u);
   for (const auto& u : out["u"]) {
@@ -41,7 +46,7 @@ TEST(OpsAllocation, AllocateHoverAndLateral) {
   EXPECT_FALSE(out["saturated"].get<bool>());
 
   // 30 N sideways is beyond the 18.5..22.3 N the airframe has: lateral gives way, moment stays 0.
-  const json sat = fullact::eval::evalAllocationOp({{"op", "allocate"},
+  const json sat = answer({{"op", "allocate"},
                                                     {"airframe", kHexa},
                                                     {"force_N", {30, 0, -72.83}},
                                                     {"moment_Nm", {0, 0, 0}},
@@ -54,7 +59,7 @@ TEST(OpsAllocation, AllocateHoverAndLateral) {
     EXPECT_NEAR(sat["moment_Nm"][static_cast<size_t>(i)].get<double>(), 0.0, 1e-3);
   }
 
-  const json lim = fullact::eval::evalAllocationOp({{"op", "lateral_limit"},
+  const json lim = answer({{"op", "lateral_limit"},
                                                     {"airframe", kHexa},
                                                     {"normal_force_N", 72.83},
                                                     {"direction", 3.14159265358979}});
@@ -88,25 +93,23 @@ TEST(OpsAllocation, BadLinesNameTheProblem) {
 TEST(OpsAllocation, MalformedFilesAreRefusedWithTheLine) {
   using fullact::eval::readAirframeFile;
   using fullact::eval::readAirframeParams;
-  EXPECT_THROW(readAirframeParams(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n")),
-               std::invalid_argument);
-  try {
-    readAirframeParams(writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"));
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(readAirframeParams(writeTemp("c.params", "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_XY_P\t2\t9\n")),
-               std::invalid_argument);
-  EXPECT_THROW(readAirframeParams(writeTemp("d.params", "1\t1\tMPC_XY_P\tnan\t9\n")),
-               std::invalid_argument);
+  fullact::ParameterStore store;
+  fullact::AirframeGeometry geometry;
+  std::string why;
+  EXPECT_FALSE(readAirframeParams(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n"), store, why));
+  EXPECT_FALSE(readAirframeParams(
+      writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"), store, why));
+  EXPECT_NE(why.find(":3:"), std::string::npos) << why;
+  EXPECT_FALSE(readAirframeParams(
+      writeTemp("c.params", "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_XY_P\t2\t9\n"), store, why));
+  EXPECT_FALSE(readAirframeParams(writeTemp("d.params", "1\t1\tMPC_XY_P\tnan\t9\n"), store, why));
   // Well-formed but geometrically wrong: the validation message comes through.
-  try {
-    readAirframeFile(writeTemp("e.params", "1\t1\tCA_ROTOR_COUNT\t1\t6\n1\t1\tCA_ROTOR0_AZ\t0\t9\n"));
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("e.params"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(readAirframeParams(kHexa).getInt(fullact::ParamId::CA_ROTOR_COUNT), 6);
-  EXPECT_EQ(readAirframeFile(kHexa).count, 6);
+  EXPECT_FALSE(readAirframeFile(
+      writeTemp("e.params", "1\t1\tCA_ROTOR_COUNT\t1\t6\n1\t1\tCA_ROTOR0_AZ\t0\t9\n"), geometry,
+      why));
+  EXPECT_NE(why.find("e.params"), std::string::npos) << why;
+  ASSERT_TRUE(readAirframeParams(kHexa, store, why)) << why;
+  EXPECT_EQ(store.getInt(fullact::ParamId::CA_ROTOR_COUNT), 6);
+  ASSERT_TRUE(readAirframeFile(kHexa, geometry, why)) << why;
+  EXPECT_EQ(geometry.count, 6);
 }

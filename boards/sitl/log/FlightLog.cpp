@@ -129,9 +129,10 @@ struct FlightLog::Topics {
 
 FlightLog::FlightLog() = default;
 FlightLog::~FlightLog() {
+  // Flushes a log that was not closed; only close() can report a failure.
   std::string ignored;
   if (open_) {
-    close(ignored);
+    static_cast<void>(close(ignored));
   }
 }
 

@@ -41,15 +41,16 @@ class FlightLog {
   FlightLog& operator=(const FlightLog&) = delete;
 
   // Creates the files and writes the CSV header and the ULog definitions.
-  bool open(const FlightLogOptions& options, std::string& error);
+  [[nodiscard]] bool open(const FlightLogOptions& options, std::string& error);
   // Appends one sample to both outputs. Samples must come in non-decreasing time.
-  bool write(const LogSample& sample, std::string& error);
+  [[nodiscard]] bool write(const LogSample& sample, std::string& error);
   // A parameter changed mid-flight: a 'P' message in the ULog data section (CSV unaffected).
-  bool parameterChanged(const LogParam& param, std::string& error);
+  [[nodiscard]] bool parameterChanged(const LogParam& param, std::string& error);
   // A logged string ("waypoint 1 reached", "FA_ATT_MODE -> 2") at simulated time `time_us`.
-  bool message(UlogLevel level, uint64_t time_us, const std::string& text, std::string& error);
+  [[nodiscard]] bool message(UlogLevel level, uint64_t time_us, const std::string& text,
+                             std::string& error);
   // Flushes and closes; reports a write failure of either file.
-  bool close(std::string& error);
+  [[nodiscard]] bool close(std::string& error);
 
   bool isOpen() const { return open_; }
   size_t sampleCount() const { return samples_; }

@@ -140,7 +140,13 @@ bool Summary::writeFile(const std::string& path, std::string& error,
     error = "cannot create " + path;
     return false;
   }
-  f << toJson(extra).dump(2) << '\n';
+  // nlohmann::json refuses strings that are not UTF-8 (a scenario name, say) by throwing.
+  try {
+    f << toJson(extra).dump(2) << '\n';
+  } catch (const nlohmann::json::exception& e) {
+    error = path + ": " + e.what();
+    return false;
+  }
   f.flush();
   if (!f.good()) {
     error = "write failed: " + path;

@@ -21,7 +21,7 @@ class Summary {
   void setWaypointCount(size_t n);
   // The runner's event: waypoint `index` accepted at simulated time `t_s` (first report counts).
   // Returns false when the index is out of range.
-  bool waypointReached(size_t index, double t_s);
+  [[nodiscard]] bool waypointReached(size_t index, double t_s);
   void add(const LogSample& s);
   void setWallTime(double wall_time_s) { wall_time_s_ = wall_time_s; }
 
@@ -29,7 +29,7 @@ class Summary {
   // after the standard ones (e.g. scenario name, seed, strategy).
   nlohmann::ordered_json toJson(
       const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
-  bool writeFile(const std::string& path, std::string& error,
+  [[nodiscard]] bool writeFile(const std::string& path, std::string& error,
                  const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
 
   // Accessors for tests and the runner's pass/fail checks.

@@ -89,27 +89,29 @@ class UlogWriter {
   // ---- definitions section (before the first subscription) -----------------------------------
   // Defines a message format. The first field must be `uint64_t timestamp` (readers index data by
   // it). Names are [A-Za-z0-9_], unique; fields unique within a format. Returns false with `error`.
-  bool addFormat(const std::string& name, const std::vector<UlogField>& fields, std::string& error);
+  [[nodiscard]] bool addFormat(const std::string& name, const std::vector<UlogField>& fields,
+                               std::string& error);
   // Information key/values: `char[len] key` strings and typed scalars.
-  bool addInfo(const std::string& key, const std::string& value, std::string& error);
-  bool addInfo(const std::string& key, int32_t value, std::string& error);
-  bool addInfo(const std::string& key, uint32_t value, std::string& error);
-  bool addInfo(const std::string& key, float value, std::string& error);
+  [[nodiscard]] bool addInfo(const std::string& key, const std::string& value, std::string& error);
+  [[nodiscard]] bool addInfo(const std::string& key, int32_t value, std::string& error);
+  [[nodiscard]] bool addInfo(const std::string& key, uint32_t value, std::string& error);
+  [[nodiscard]] bool addInfo(const std::string& key, float value, std::string& error);
 
   // Parameters: before the data section these are the initial set; afterwards each call writes a
   // parameter change at that point of the log (PX4 writes 'P' messages in the data section when a
   // parameter changes; readers take the time from the data around it).
-  bool addParameter(const std::string& name, float value, std::string& error);
-  bool addParameter(const std::string& name, int32_t value, std::string& error);
+  [[nodiscard]] bool addParameter(const std::string& name, float value, std::string& error);
+  [[nodiscard]] bool addParameter(const std::string& name, int32_t value, std::string& error);
 
   // ---- data section -----------------------------------------------------------------------------
   // Subscribes to a defined format; returns the msg_id (>= 0) or -1 with `error`. Starts the data
   // section: no more formats or info after the first subscription.
-  int addSubscription(const std::string& format_name, uint8_t multi_id, std::string& error);
+  [[nodiscard]] int addSubscription(const std::string& format_name, uint8_t multi_id,
+                                    std::string& error);
   // Writes one data row. Refused when the row does not match the subscription's format.
-  bool writeData(int msg_id, const UlogRow& row, std::string& error);
-  bool writeLoggedString(UlogLevel level, uint64_t timestamp_us, const std::string& text,
-                         std::string& error);
+  [[nodiscard]] bool writeData(int msg_id, const UlogRow& row, std::string& error);
+  [[nodiscard]] bool writeLoggedString(UlogLevel level, uint64_t timestamp_us,
+                                       const std::string& text, std::string& error);
 
   bool inDataSection() const { return data_section_; }
   // False once the stream reported an error.

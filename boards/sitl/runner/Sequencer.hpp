@@ -61,7 +61,8 @@ class Sequencer {
   bool landing_{false};
 };
 
-// The controller's setpoint for a waypoint: position, yaw and, for the 6-element form, the attitude.
+// The controller's setpoint for a waypoint: position, yaw and, for the 6-element form, the
+// attitude.
 TrajectorySetpoint waypointSetpoint(const ScenarioWaypoint& waypoint);
 
 }  // namespace fullact::sitl

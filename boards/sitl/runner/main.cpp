@@ -1,5 +1,7 @@
 // fullact_sitl: flies a scenario against the rigid-body model, lockstep, and writes flight.csv,
 // flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default strategy.
+// Exit status: 0 every run flown, 1 a run failed (setup refused or aborted), 2 bad input (command
+// line, scenario file, --set) before anything flew.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +30,13 @@ int main(int argc, char** argv) {
                  "fly one of the scenario's variants by label, or 'all' for each in DIR/<label>");
   app.add_flag("--realtime", realtime, "pace the simulation to the wall clock");
   app.add_flag("--quiet", quiet, "no progress on stderr");
-  CLI11_PARSE(app, argc, argv);
+  // CLI11 reports a bad command line by throwing: caught here, where it is called. --help exits 0,
+  // any other parse error 2 (bad input, as a refused scenario file or --set).
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   RunOptions opt;
   opt.realtime = realtime;

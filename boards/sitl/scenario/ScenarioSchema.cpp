@@ -105,13 +105,14 @@ std::vector<ScenarioKey> buildTable() {
       required(section(
           "waypoints.points", T::List, "", "the waypoints, in order",
           "Each point is either a list `[x, y, z, yaw_deg]` (the paper's 4-D waypoint) or "
-          "`[x, y, z, yaw_deg, roll_deg, pitch_deg]` (for fixed-attitude or full-pose flight), or a "
-          "mapping with the keys below, which overrides the block's defaults for that point. A "
+          "`[x, y, z, yaw_deg, roll_deg, pitch_deg]` (for fixed-attitude or full-pose flight), or "
+          "a mapping with the keys below, which overrides the block's defaults for that point. A "
           "waypoint is reached when the vehicle is within `acceptance_m` of it; the next one "
           "becomes active after a further `hold_s` seconds, or after `timeout_s` seconds since it "
           "became active when that is set (a point pushed into a wall is never reached: "
           "`waypoint_reached_s` in summary.json is then null for it).")),
-      required(text("waypoints.points[].at", T::Waypoint, "", "the point, in one of the list forms")),
+      required(
+          text("waypoints.points[].at", T::Waypoint, "", "the point, in one of the list forms")),
       shown(openBelow(key("waypoints.points[].acceptance_m", T::Number, "m", kNone, 0, 100,
                           "acceptance radius of this point")),
             "`waypoints.acceptance_m`"),
@@ -135,7 +136,8 @@ std::vector<ScenarioKey> buildTable() {
       shown(key("wind.turbulence_mps", T::Number, "m/s", 0, 0, 30,
                 "Dryden turbulence intensity (standard deviation of each component)"),
             "0 (off)"),
-      openBelow(key("wind.turbulence_scale_m", T::Number, "m", 50, 0, 10000, "Dryden length scale")),
+      openBelow(
+          key("wind.turbulence_scale_m", T::Number, "m", 50, 0, 10000, "Dryden length scale")),
       section("wind.gusts", T::List, "none", "discrete gusts, below",
               "Each gust is a 1 - cos pulse that adds `peak_mps` at its middle."),
       key("wind.gusts[].start_s", T::Number, "s", 0, 0, kMaxTime, "start of the gust"),
@@ -310,8 +312,8 @@ void renderSection(std::ostringstream& o, const std::string& heading, const char
     const std::string prefix = items + "#";
     for (const ScenarioKey& e : scenarioKeys()) {
       if (e.type == T::Element && std::string(e.path).rfind(prefix, 0) == 0) {
-        o << "| `" << scenarioKeyName(e.path) << "` | " << e.unit << " | " << scenarioRangeText(e) << " | "
-          << e.meaning << " |\n";
+        o << "| `" << scenarioKeyName(e.path) << "` | " << e.unit << " | "
+          << scenarioRangeText(e) << " | " << e.meaning << " |\n";
       }
     }
   }

@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "eval_setpoint.hpp"
+#include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/common/math.hpp"
+#include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
 
 using nlohmann::json;
 using fullact::eval::evalLine;
@@ -95,4 +97,52 @@ TEST(FullactEval, ExecutableAnswersEveryLineInOrder) {
   EXPECT_NEAR(lines[0]["tilt"].get<float>(), 0.f, 1e-7f);
   EXPECT_TRUE(lines[1].contains("error"));
   EXPECT_NEAR(lines[2]["tilt"].get<float>(), std::atan(0.2f), 1e-6f);
+}
+
+// Strategy names are the library's toString() names: each one selects its strategy (the same
+// setpoint as the generator configured with it directly); full-pose, which needs a 6-D pose
+// setpoint the lines have no key for, is refused with the valid names.
+TEST(FullactEval, StrategyNamesAreTheLibrarys) {
+  const fullact::Vec3 thrust(0.2f, -0.1f, -0.5f);
+  for (int i = 0; i < fullact::kAttitudeStrategyCount; ++i) {
+    const auto s = static_cast<fullact::AttitudeStrategy>(i);
+    SCOPED_TRACE(fullact::toString(s));
+    const json out = run(std::string(R"({"thrust":[0.2,-0.1,-0.5],"tilt_angle":0.1,"roll":0.05,)") +
+                         R"("proj":"setpoint","mode":")" + fullact::toString(s) + "\"}");
+    if (s == fullact::AttitudeStrategy::FullPose) {
+      ASSERT_TRUE(out.contains("error"));
+      const std::string e = out["error"].get<std::string>();
+      EXPECT_EQ(e.find("full_pose"), std::string::npos) << e;
+      EXPECT_NE(e.find("fixed_attitude"), std::string::npos) << e;
+      continue;
+    }
+    ASSERT_FALSE(out.contains("error")) << out.dump();
+    fullact::AttitudeSetpointParams p;
+    p.strategy = s;
+    p.tilt_angle = 0.1f;
+    p.roll = 0.05f;
+    fullact::AttitudeSetpointGenerator gen;
+    fullact::LateralThrustLimit limit;
+    limit.setConstant(0.2f);
+    ASSERT_TRUE(gen.setParams(p).ok);
+    gen.setLateralLimit(&limit);
+    fullact::AttitudeSetpointInput in;
+    in.thrust_ned = thrust;
+    const fullact::Quat q = gen.update(in).q;
+    EXPECT_NEAR(out["q_sp"][0].get<float>(), q.w(), 1e-6f);
+    EXPECT_NEAR(out["q_sp"][1].get<float>(), q.x(), 1e-6f);
+    EXPECT_NEAR(out["q_sp"][2].get<float>(), q.y(), 1e-6f);
+    EXPECT_NEAR(out["q_sp"][3].get<float>(), q.z(), 1e-6f);
+  }
+  for (int i = 0; i < fullact::kThrustStrategyCount; ++i) {
+    const auto s = static_cast<fullact::ThrustStrategy>(i);
+    const json out =
+        run(std::string(R"({"thrust":[0,0,-0.5],"thr_mode":")") + fullact::toString(s) + "\"}");
+    EXPECT_FALSE(out.contains("error")) << fullact::toString(s) << ": " << out.dump();
+  }
+  const json bad = run(R"({"thrust":[0,0,-0.5],"thr_mode":"clip"})");
+  for (int i = 0; i < fullact::kThrustStrategyCount; ++i) {
+    const char* name = fullact::toString(static_cast<fullact::ThrustStrategy>(i));
+    EXPECT_NE(bad["error"].get<std::string>().find(name), std::string::npos) << name;
+  }
 }

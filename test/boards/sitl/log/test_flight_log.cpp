@@ -360,6 +360,12 @@ TEST(Summary, WritesJsonFile) {
   EXPECT_TRUE(j.contains("max_lateral_thrust"));
   EXPECT_FALSE(sum.writeFile(dir + "/missing/summary.json", err));
   EXPECT_NE(err.find("cannot create"), std::string::npos);
+  // Text that is not UTF-8 is refused with a message, not an exception.
+  nlohmann::ordered_json extra;
+  extra["scenario"] = std::string("bad \xff name");
+  err.clear();
+  EXPECT_FALSE(sum.writeFile(dir + "/bad.json", err, extra));
+  EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
 }
 
 TEST(EulerHelpers, MatchHandComputedAngles) {

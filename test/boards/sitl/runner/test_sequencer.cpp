@@ -1,5 +1,6 @@
 // The scenario sequencer (boards/sitl/runner/Sequencer): waypoint acceptance, hold and timeout,
-// timed parameter changes, the landing at the end, and the waypoint setpoint, on hand-made time lines.
+// timed parameter changes, the landing at the end, and the waypoint setpoint, on hand-made time
+// lines.
 #include <gtest/gtest.h>
 
 #include <cmath>

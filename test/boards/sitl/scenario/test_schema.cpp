@@ -1,6 +1,6 @@
-// The scenario schema table (boards/sitl/scenario/ScenarioSchema): well formed, its defaults are the
-// structs' defaults, the loader's range checks are the table's (every bound of every key tried), and
-// docs/scenarios.md holds the reference generated from it.
+// The scenario schema table (boards/sitl/scenario/ScenarioSchema): well formed, its defaults are
+// the structs' defaults, the loader's range checks are the table's (every bound of every key
+// tried), and docs/scenarios.md holds the reference generated from it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,7 +129,8 @@ TEST(ScenarioSchema, EveryEntryIsWellFormed) {
       // The parent comes first and is a mapping, or the items of a list.
       const std::string parent = parentOf(path);
       if (!parent.empty()) {
-        const std::string owner = endsWithItems(parent) ? parent.substr(0, parent.size() - 2) : parent;
+        const std::string owner =
+            endsWithItems(parent) ? parent.substr(0, parent.size() - 2) : parent;
         const ScenarioKey* p = findScenarioKey(owner);
         ASSERT_NE(p, nullptr) << "no parent " << owner;
         EXPECT_LT(p, &k) << "parent after its key";
