@@ -8,10 +8,15 @@
 
 namespace fullact::sim {
 
+// Double precision, named apart from the flight library's float Vec3 / Mat3 / Quat: the runner uses
+// both in one file.
 using Vec3d = Eigen::Vector3d;
 using Mat3d = Eigen::Matrix3d;
 
-constexpr int kMaxRotors = 12;  // PX4's CA_ROTOR_COUNT limit; commands arrive as std::array<double, 12>
+// PX4's CA_ROTOR_COUNT limit; commands arrive as std::array<double, 12>. The same as the flight
+// library's fullact::kMaxRotors, which this model does not include: a static_assert ties the two
+// where both are seen (boards/sitl/runner/SitlVehicle.hpp).
+constexpr int kMaxRotors = 12;
 constexpr double kGravity = 9.80665;  // m/s^2, the controller's value
 constexpr double kPi = 3.14159265358979323846;
 
