@@ -6,11 +6,47 @@
 #include <cstdio>
 #include <thread>
 
-#include "RunWriter.hpp"
 #include "SampleBuilder.hpp"
-#include "Sequencer.hpp"
 
 namespace fullact::sitl {
+
+bool applySequencerStep(const SequencerStep& step, const Sequencer& sequencer,
+                        const std::string& scenario_path, double t, SitlVehicle& vehicle,
+                        RunWriter& writer, Summary& summary, std::string& why) {
+  const uint64_t t_us = static_cast<uint64_t>(std::llround(t * 1e6));
+  for (size_t i = step.changes_begin; i < step.changes_end; ++i) {
+    const ScenarioParamChange& c = sequencer.parameterChanges()[i];
+    std::string refused;
+    if (!setParameter(vehicle.parameters(), c.name, c.value, refused)) {
+      why = scenario_path + ":" + std::to_string(c.line) + ": " + refused;
+      return false;
+    }
+    if (!writer.parameterChanged(vehicle.parameters(), c.name, c.value, t_us, why)) {
+      return false;
+    }
+  }
+  FlightController& fc = vehicle.controller();
+  if (step.activated != nullptr) {
+    fc.setSetpoint(waypointSetpoint(*step.activated));
+  }
+  if (step.reached >= 0) {
+    const auto index = static_cast<size_t>(step.reached);
+    if (!summary.waypointReached(index, t)) {
+      why = "waypoint " + std::to_string(index) + " is not in the summary";
+      return false;
+    }
+    if (!writer.waypointReached(index, t_us, why)) {
+      return false;
+    }
+  }
+  if (step.land) {
+    if (const Result r = fc.land(); !r) {
+      why = std::string("land: ") + r.message;
+      return false;
+    }
+  }
+  return true;
+}
 
 RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const RunOptions& opt) {
   RunResult res;
@@ -50,31 +86,8 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
 
     const SequencerStep step = sequencer.update(t, vehicle.simulator().state().position,
                                                 fc.state() == FlightState::Flying);
-    for (size_t i = step.changes_begin; i < step.changes_end; ++i) {
-      const ScenarioParamChange& c = sequencer.parameterChanges()[i];
-      if (!setParameter(vehicle.parameters(), c.name, c.value, why)) {
-        return stop(sc.path + ":" + std::to_string(c.line) + ": " + why);
-      }
-      if (!writer.parameterChanged(vehicle.parameters(), c.name, c.value, t_us, why)) {
-        return stop(why);
-      }
-    }
-    if (step.activated != nullptr) {
-      fc.setSetpoint(waypointSetpoint(*step.activated));
-    }
-    if (step.reached >= 0) {
-      const auto index = static_cast<size_t>(step.reached);
-      if (!res.summary.waypointReached(index, t)) {
-        return stop("waypoint " + std::to_string(index) + " is not in the summary");
-      }
-      if (!writer.waypointReached(index, t_us, why)) {
-        return stop(why);
-      }
-    }
-    if (step.land) {
-      if (const Result r = fc.land(); !r) {
-        return stop(std::string("land: ") + r.message);
-      }
+    if (!applySequencerStep(step, sequencer, sc.path, t, vehicle, writer, res.summary, why)) {
+      return stop(why);
     }
 
     const FlightControllerOutput& out = vehicle.control();

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "ParameterLayers.hpp"
+#include "RunWriter.hpp"
+#include "Sequencer.hpp"
 #include "SitlVehicle.hpp"
 #include "log/Summary.hpp"
 #include "scenario/Scenario.hpp"
@@ -33,6 +35,14 @@ struct RunResult {
   std::string label;  // variant label, "" for the plain scenario
   std::vector<std::string> files;  // what was written
 };
+
+// Carries out what one Sequencer update asked, at time `t` [s]: the due parameter changes (set
+// and logged), the activated waypoint's setpoint, the reached waypoint (summary and log), the
+// landing. false with `why` (a refused change names `scenario_path` and its line).
+[[nodiscard]] bool applySequencerStep(const SequencerStep& step, const Sequencer& sequencer,
+                                      const std::string& scenario_path, double t,
+                                      SitlVehicle& vehicle, RunWriter& writer, Summary& summary,
+                                      std::string& why);
 
 // Flies `scenario` for its duration_s, with `variant` (one of scenario.variants, or nullptr)
 // applied after its parameters. A refused parameter, airframe or setup ends the run before flight.

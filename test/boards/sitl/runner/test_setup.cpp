@@ -1,10 +1,11 @@
 // Setting up a SITL flight (boards/sitl/runner ParameterLayers and SitlVehicle): the parameter
-// layers and their error messages, --set parsing, the scenario's environment for the model, and
-// the vehicle placed, launched and stepped.
+// layers and their error messages, --set parsing, the scenario's environment for the model, the
+// vehicle placed, launched and stepped, and a sequencer step carried out on it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "SitlRunner.hpp"
 #include "SitlVehicle.hpp"
 #include "param_file.hpp"
 
@@ -236,4 +237,55 @@ TEST(SitlSetup, RefusalsNameTheStage) {
     EXPECT_FALSE(v.setUp(sc, nullptr, opt, why));
     EXPECT_EQ(why.rfind("vehicle model: CA_ROTOR_COUNT", 0), 0u) << why;
   }
+}
+
+// What the loop does with a sequencer step (shared by every front end): changes set in order,
+// a refused one named by file and line, a reached waypoint in the summary, the landing started.
+TEST(SitlSetup, SequencerStepsAreCarriedOut) {
+  Scenario sc;
+  sc.path = "s.yaml";
+  sc.airframe = kHexa;
+  sc.initial_position = {0, 0, -2};
+  sc.land_at_end = true;
+  ScenarioWaypoint w;
+  w.position = {0, 0, -2};
+  w.acceptance_m = 0.5;
+  sc.waypoints = {w};
+  ScenarioParamChange good;
+  good.time_s = 0;
+  good.name = "MPC_XY_P";
+  good.value = 1.5;
+  ScenarioParamChange bad = good;
+  bad.time_s = 1;
+  bad.name = "FA_ATT_MODE";
+  bad.value = 9;
+  bad.line = 12;
+  sc.parameter_changes = {good, bad};
+
+  SitlVehicle v;
+  std::string why;
+  ASSERT_TRUE(v.setUp(sc, nullptr, SetupOptions{}, why)) << why;
+  ASSERT_TRUE(v.launch(true, why)) << why;
+  Sequencer seq(sc);
+  RunWriter writer;
+  ASSERT_TRUE(writer.open("", {}, v.parameters(), why)) << why;  // no files
+  Summary summary;
+  summary.setWaypointCount(1);
+
+  const Vec3d here = v.simulator().state().position;
+  SequencerStep step = seq.update(0.0, here, true);  // change due, waypoint activated and reached
+  ASSERT_TRUE(applySequencerStep(step, seq, sc.path, 0.0, v, writer, summary, why)) << why;
+  EXPECT_FLOAT_EQ(v.parameters().getFloat(ParamId::MPC_XY_P), 1.5f);
+  ASSERT_TRUE(summary.waypointReachedS()[0].has_value());
+  EXPECT_EQ(*summary.waypointReachedS()[0], 0.0);
+
+  step = seq.update(0.5, here, true);  // done: land
+  ASSERT_TRUE(step.land);
+  ASSERT_TRUE(applySequencerStep(step, seq, sc.path, 0.5, v, writer, summary, why)) << why;
+  EXPECT_EQ(v.controller().state(), fullact::FlightState::Landing);
+
+  step = seq.update(1.0, here, false);
+  EXPECT_FALSE(applySequencerStep(step, seq, sc.path, 1.0, v, writer, summary, why));
+  EXPECT_EQ(why.rfind("s.yaml:12: FA_ATT_MODE: ", 0), 0u) << why;
+  EXPECT_EQ(v.parameters().getInt(ParamId::FA_ATT_MODE), 0);
 }
