@@ -1,7 +1,8 @@
 MAKEFLAGS += --no-print-directory
 # FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
 # `make test` runs every test (release build with gcc, then an ASan/UBSan build with clang, so both
-# compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources.
+# compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources,
+# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys).
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
@@ -42,12 +43,12 @@ bench: build
 sitl: build
 	@bash boards/sitl/run_paper_scenario.sh $(BUILD) out/sitl
 
-eval: build
-	@$(BUILD)/boards/eval/fullact_eval
-
-# Regenerates the generated reference docs (a ctest fails while they are stale).
 docs: build
 	@$(BUILD)/boards/common/fullact_param_docs docs/parameters.md
+	@$(BUILD)/boards/sitl/scenario/fullact_scenario_docs docs/scenarios.md
+
+eval: build
+	@$(BUILD)/boards/eval/fullact_eval
 
 format:
 	@cmake -DFIX=ON -DSOURCE_DIR=$(CURDIR) -P cmake/check_format.cmake

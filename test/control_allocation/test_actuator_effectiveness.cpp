@@ -13,7 +13,7 @@ ParameterStore paperHexa() {
   ParameterStore store;
   const auto r = board::loadParamFile(
       store, std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params");
-  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(r.ok) << r.error;
   return store;
 }
 }  // namespace
