@@ -1,12 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# fullact_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...]): one gtest executable, its tests
-# registered with ctest individually so failures name the case.
+# fullact_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [LIBRARY <target>]): one gtest
+# executable, its tests registered with ctest individually so failures name the case. LIBRARY
+# replaces the FullAct library it links (default fullact::fullact), for a test-only build of it.
 function(fullact_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "LIBRARY" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LIBRARY)
+    set(T_LIBRARY fullact::fullact)
+  endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE fullact::fullact GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_link_libraries(${name} PRIVATE ${T_LIBRARY} GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
   target_compile_options(${name} PRIVATE ${FULLACT_WARNINGS})
   target_compile_definitions(${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

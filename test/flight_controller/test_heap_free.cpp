@@ -1,9 +1,18 @@
-// No heap allocation in the control loop: global operator new/delete are replaced in this binary by
-// counting versions (support/alloc_counter.cpp); after init() the count must not move across many
-// updates, including a parameter change in flight (which is pushed into the modules inside
-// update()).
+// No heap allocation in the control loop, watched three ways in this binary:
+// - global operator new is replaced by a counting version (support/alloc_counter.cpp);
+// - so is the C allocator (malloc, calloc, realloc, aligned_alloc, posix_memalign, ...), which is
+//   where Eigen allocates (under ASan through the sanitizer's allocation hook instead);
+// - the library is a test-only build with EIGEN_RUNTIME_NO_MALLOC (see CMakeLists.txt), and the
+//   flight runs with Eigen's heap forbidden, so any Eigen allocation there stops the test with
+//   Eigen's assertion (support/eigen_heap_guard.hpp).
+// After init() neither count may move across arming, takeoff, a flight with an in-flight strategy
+// change, a setpoint change and a gain change (both pushed into the modules inside update()), and
+// landing.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <cstdint>
+#include <cstdlib>
 #include <memory>
 
 #include "fullact/flight_controller/FlightController.hpp"
@@ -12,11 +21,83 @@
 
 using namespace fullact;
 
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#error "this test must be built with EIGEN_RUNTIME_NO_MALLOC (see CMakeLists.txt)"
+#endif
+
+namespace {
+
+// Called through volatile pointers: the compiler may drop an allocation whose result is only freed.
+void* (*volatile g_malloc)(std::size_t) = &std::malloc;
+void* (*volatile g_calloc)(std::size_t, std::size_t) = &std::calloc;
+void* (*volatile g_realloc)(void*, std::size_t) = &std::realloc;
+void* (*volatile g_aligned_alloc)(std::size_t, std::size_t) = &std::aligned_alloc;
+int (*volatile g_posix_memalign)(void**, std::size_t, std::size_t) = &posix_memalign;
+void (*volatile g_free)(void*) = &std::free;
+
+// Eigen's heap forbidden within a scope (the flag is global in Eigen).
+class EigenHeapForbidden {
+ public:
+  EigenHeapForbidden() { Eigen::internal::set_is_malloc_allowed(false); }
+  ~EigenHeapForbidden() { Eigen::internal::set_is_malloc_allowed(true); }
+  EigenHeapForbidden(const EigenHeapForbidden&) = delete;
+  EigenHeapForbidden& operator=(const EigenHeapForbidden&) = delete;
+};
+
+}  // namespace
+
 TEST(FlightControllerHeap, CounterWorks) {
   test::ScopedAllocationCount count;
   void* p = ::operator new(8);  // a direct call: a new-expression may be elided
   ::operator delete(p);
   EXPECT_EQ(count.count(), 1u);
+}
+
+// Each entry point of the C allocator is seen once; a new-expression of an over-aligned type goes
+// through the counted aligned operator new.
+TEST(FlightControllerHeap, MallocCounterSeesEveryEntryPoint) {
+  if (!test::mallocCountingAvailable()) {
+    GTEST_SKIP() << "no way to count the C allocator on this platform";
+  }
+  test::ScopedAllocationCount count;
+  void* a = g_malloc(24);
+  EXPECT_EQ(count.mallocCount(), 1u);
+  void* b = g_calloc(3, 8);
+  EXPECT_EQ(count.mallocCount(), 2u);
+  a = g_realloc(a, 4096);
+  EXPECT_EQ(count.mallocCount(), 3u);
+  void* c = g_aligned_alloc(64, 128);
+  EXPECT_EQ(count.mallocCount(), 4u);
+  void* d = nullptr;
+  ASSERT_EQ(g_posix_memalign(&d, 64, 128), 0);
+  EXPECT_EQ(count.mallocCount(), 5u);
+  for (void* p : {a, b, c, d}) {
+    ASSERT_NE(p, nullptr);
+    g_free(p);
+  }
+  EXPECT_EQ(count.count(), 0u);  // no operator new among them
+  struct alignas(64) Wide {
+    float v[16];
+  };
+  auto wide = std::make_unique<Wide>();
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(wide.get()) % 64, 0u);
+  EXPECT_EQ(count.count(), 1u);
+}
+
+// The guard is live: a dynamic-size Eigen matrix built where the heap is forbidden stops the program
+// with Eigen's message; where the heap is allowed it is fine.
+TEST(FlightControllerHeapDeathTest, EigenGuardStopsAHeapMatrix) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+      {
+        EigenHeapForbidden forbid;
+        Eigen::MatrixXf m(8, 8);
+        m.setZero();
+      },
+      "Eigen assertion failed: .*is_malloc_allowed");
+  Eigen::MatrixXf allowed(8, 8);
+  allowed.setOnes();
+  EXPECT_EQ(allowed.sum(), 64.f);
 }
 
 TEST(FlightControllerHeap, NoAllocationAfterInit) {
@@ -30,9 +111,12 @@ TEST(FlightControllerHeap, NoAllocationAfterInit) {
   ParamId att_mode{};
   ASSERT_TRUE(findParam("FA_ATT_MODE", &att_mode));
 
-  std::size_t allocations = 0;
+  std::size_t news = 0;
+  std::size_t mallocs = 0;
   uint64_t t = 1000;
+  bool strategy_switched = false;
   {
+    EigenHeapForbidden forbid;
     test::ScopedAllocationCount count;
     ASSERT_TRUE(fc->arm().ok);
     for (int k = 0; k < 500; ++k, t += 1000)
@@ -43,6 +127,7 @@ TEST(FlightControllerHeap, NoAllocationAfterInit) {
         ASSERT_TRUE(params->setInt(att_mode, 1).ok);
       }
       if (k == 9000) {
+        strategy_switched = fc->output().attitude_sp.strategy == AttitudeStrategy::MinimumTilt;
         TrajectorySetpoint sp;
         sp.position = Vec3(1.f, 1.f, -3.f);
         fc->setSetpoint(sp);
@@ -57,8 +142,13 @@ TEST(FlightControllerHeap, NoAllocationAfterInit) {
     ASSERT_TRUE(fc->land().ok);
     for (int k = 0; k < 12000; ++k, t += 1000)
       body.step(fc->effectiveness(), fc->update(t, body.state()), 1e-3);
-    allocations = count.count();
+    news = count.count();
+    mallocs = count.mallocCount();
   }
-  EXPECT_EQ(allocations, 0u) << "heap allocations in the control loop";
+  EXPECT_TRUE(strategy_switched);  // the in-flight change was taken up
   EXPECT_EQ(fc->state(), FlightState::Disarmed);  // landed and disarmed itself
+  EXPECT_EQ(news, 0u) << "operator new calls in the control loop";
+  if (test::mallocCountingAvailable()) {
+    EXPECT_EQ(mallocs, 0u) << "C allocator calls in the control loop";
+  }
 }

@@ -1,5 +1,5 @@
 // The setpoint generators make no heap allocation in their update (firmware rule). The test binary
-// replaces the global operator new with a counter (support/alloc_counter.cpp).
+// counts calls of the global operator new and of the C allocator (support/alloc_counter.cpp).
 #include <gtest/gtest.h>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
@@ -54,4 +54,7 @@ TEST(SetpointNoHeap, EveryStrategyAndMethodUpdatesWithoutAllocating) {
     ASSERT_TRUE(isFinite(s.thrust_body));
   }
   EXPECT_EQ(count.count(), 0u);
+  if (test::mallocCountingAvailable()) {
+    EXPECT_EQ(count.mallocCount(), 0u);
+  }
 }
