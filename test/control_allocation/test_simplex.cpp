@@ -1,9 +1,14 @@
 // LexicographicSimplex on small problems solved by hand, in float and in double: levels in order,
 // finished levels kept, infeasible rows met as nearly as possible, warm starts, bad input, the
-// iteration cap; and optimality of the first level against random points of the box.
+// iteration cap. Then thousands of random problems checked level by level against an independent
+// solver written here (a dense textbook two-phase simplex in double), and against the library
+// itself solving only a prefix of the levels: a later level never makes an earlier one worse.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "fullact/control_allocation/LexicographicSimplex.hpp"
 
@@ -139,63 +144,418 @@ TYPED_TEST(Simplex, IterationCapLeavesABoundedIterate) {
   }
 }
 
-// Random problems with 6 rows and 8 variables in random boxes, level 0 the rows' L1 error: no point
-// of the box does better than the solver's answer, and the later levels (random costs) never make
-// it worse than it was.
-TYPED_TEST(Simplex, FirstLevelIsOptimalOnRandomProblems) {
-  using S = TypeParam;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(-1., 1.);
-  for (int trial = 0; trial < 2000; ++trial) {
-    typename TestFixture::Lp lp;
-    S A[6][8];
-    S b[6];
-    S lo[8];
-    S hi[8];
-    lp.reset(6, 8, 3);
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 8; ++j) {
-        A[i][j] = static_cast<S>(U(rng));
-        lp.setCoefficient(i, j, A[i][j]);
+
+// ---- random problems against an independent solver ----------------------------------------------
+
+namespace {
+
+// A dense textbook two-phase simplex: minimize cost^T z subject to M z = r, z >= 0, with Bland's
+// rule throughout (it cannot cycle) and the reduced costs recomputed from the tableau at every
+// step. Deliberately unlike the library's method: bounds are explicit rows, there are no elastic
+// slacks, and a phase 1 on artificial variables finds the first vertex. In long double (64-bit
+// mantissa), so that its own round-off stays far below what it is asked to judge.
+using Real = long double;
+using RealMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
+using RealVector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
+
+class TextbookSimplex {
+ public:
+  // False if infeasible, unbounded or not finished in 5000 pivots; else the optimal value.
+  static bool minimize(RealMatrix M, RealVector r, const RealVector& cost, Real* value) {
+    const int rows = static_cast<int>(M.rows());
+    const int n = static_cast<int>(M.cols());
+    for (int i = 0; i < rows; ++i) {
+      if (r(i) < 0) {
+        M.row(i) *= -1;
+        r(i) = -r(i);
       }
-      b[i] = static_cast<S>(3. * U(rng));
-      lp.setRhs(i, b[i]);
-      lp.setWeight(0, i, 1);
     }
-    for (int j = 0; j < 8; ++j) {
-      lo[j] = static_cast<S>(-0.5 + 0.4 * U(rng));
-      hi[j] = static_cast<S>(0.5 + 0.4 * U(rng));
-      lp.setBounds(j, lo[j], hi[j]);
-      lp.setCost(1, j, static_cast<S>(U(rng)));
-      lp.setCost(2, j, static_cast<S>(U(rng)));
-      lp.setStart(j, static_cast<S>(U(rng)));
+    TextbookSimplex t(rows, n);
+    t.T_.leftCols(n) = M;
+    t.T_.middleCols(n, rows).setIdentity();
+    t.T_.col(n + rows) = r;
+    for (int i = 0; i < rows; ++i) {
+      t.basis_[static_cast<size_t>(i)] = n + i;
     }
-    ASSERT_EQ(lp.solve(64), TestFixture::Lp::Status::Optimal) << trial;
-    auto l1 = [&](const S* x) {
-      double e = 0.;
-      for (int i = 0; i < 6; ++i) {
-        double r = b[i];
-        for (int j = 0; j < 8; ++j) {
-          r -= static_cast<double>(A[i][j]) * static_cast<double>(x[j]);
+    RealVector phase1 = RealVector::Zero(n + rows);
+    phase1.tail(rows).setOnes();
+    if (!t.run(phase1, n + rows) || t.value(phase1) > kFeasible) {
+      return false;
+    }
+    // Artificial variables still basic (at 0) leave for any usable column; a row with none is
+    // redundant and keeps its artificial at 0 (no entering column has an entry there).
+    for (int i = 0; i < rows; ++i) {
+      if (t.basis_[static_cast<size_t>(i)] < n) {
+        continue;
+      }
+      for (int j = 0; j < n; ++j) {
+        if (std::fabs(t.T_(i, j)) > kPivot) {
+          t.pivot(i, j);
+          break;
         }
-        e += std::fabs(r);
       }
-      return e;
-    };
-    S x[8];
-    for (int j = 0; j < 8; ++j) {
-      x[j] = lp.x(j);
-      ASSERT_GE(x[j], lo[j]) << trial;
-      ASSERT_LE(x[j], hi[j]) << trial;
     }
-    const double best = l1(x);
-    for (int k = 0; k < 200; ++k) {
-      S y[8];
-      for (int j = 0; j < 8; ++j) {
-        const double t = 0.5 + 0.5 * U(rng);
-        y[j] = static_cast<S>(static_cast<double>(lo[j]) + t * static_cast<double>(hi[j] - lo[j]));
+    RealVector phase2 = RealVector::Zero(n + rows);
+    phase2.head(n) = cost;
+    if (!t.run(phase2, n)) {
+      return false;
+    }
+    *value = t.value(phase2);
+    return true;
+  }
+
+ private:
+  static constexpr Real kCost = 1e-15L;      // entering: reduced cost below -kCost
+  static constexpr Real kPivot = 1e-12L;     // least usable pivot
+  static constexpr Real kZero = 1e-16L;      // a right-hand side this small is 0
+  static constexpr Real kFeasible = 1e-13L;  // phase 1's largest accepted infeasibility
+
+  TextbookSimplex(int rows, int n)
+      : T_(RealMatrix::Zero(rows, n + rows + 1)), basis_(static_cast<size_t>(rows)) {}
+
+  Real value(const RealVector& cost) const {
+    Real v = 0;
+    for (size_t i = 0; i < basis_.size(); ++i) {
+      v += cost(basis_[i]) * T_(static_cast<int>(i), T_.cols() - 1);
+    }
+    return v;
+  }
+  void pivot(int row, int col) {
+    T_.row(row) /= T_(row, col);
+    for (int i = 0; i < T_.rows(); ++i) {
+      if (i != row && T_(i, col) != 0) {
+        T_.row(i) -= T_(i, col) * T_.row(row);
       }
-      ASSERT_GE(l1(y), best - 1e3 * static_cast<double>(TestFixture::kTol)) << trial;
+    }
+    basis_[static_cast<size_t>(row)] = col;
+  }
+  // Pivots until no column below `columns` has a negative reduced cost. Right-hand sides within
+  // kZero of zero are set to zero after each pivot, so that degenerate steps tie exactly and
+  // Bland's rule keeps its guarantee against cycling (round-off alone made it cycle).
+  bool run(const RealVector& cost, int columns) {
+    const int rhs = static_cast<int>(T_.cols()) - 1;
+    for (int it = 0; it < 5000; ++it) {
+      int enter = -1;
+      for (int j = 0; j < columns && enter < 0; ++j) {
+        Real d = cost(j);
+        for (size_t i = 0; i < basis_.size(); ++i) {
+          d -= cost(basis_[i]) * T_(static_cast<int>(i), j);
+        }
+        if (d < -kCost) {
+          enter = j;
+        }
+      }
+      if (enter < 0) {
+        return true;
+      }
+      int leave = -1;
+      Real best = 0;
+      for (int i = 0; i < T_.rows(); ++i) {
+        if (T_(i, enter) <= kPivot) {
+          continue;
+        }
+        const Real ratio = T_(i, rhs) / T_(i, enter);
+        if (leave < 0 || ratio < best ||
+            (ratio == best && basis_[static_cast<size_t>(i)] < basis_[static_cast<size_t>(leave)])) {
+          leave = i;
+          best = ratio;
+        }
+      }
+      if (leave < 0) {
+        return false;  // unbounded
+      }
+      pivot(leave, enter);
+      for (int i = 0; i < T_.rows(); ++i) {
+        if (std::fabs(T_(i, rhs)) < kZero) {
+          T_(i, rhs) = 0;
+        }
+      }
+    }
+    return false;
+  }
+
+  RealMatrix T_;
+  std::vector<int> basis_;
+};
+
+constexpr int kRows = 6;
+constexpr int kStructs = 8;
+constexpr int kLevels = 4;
+
+// One lexicographic problem in the library's form: rows A x - p + q = b, lo <= x <= hi, level l
+// minimizes c_l x + w_l (p + q). The data are held in double but already rounded to the scalar
+// type under test, so both solvers see the same problem.
+struct Problem {
+  int m{0}, n{0}, levels{0};
+  double A[kRows][kStructs]{}, b[kRows]{}, lo[kStructs]{}, hi[kStructs]{};
+  double c[kLevels][kStructs]{}, w[kLevels][kRows]{};
+  double start[kStructs]{};
+  bool has_start{false};
+
+  // Level l at x (the elastic slacks at their least, |row residual|; weights are >= 0).
+  double objective(int l, const double* x) const {
+    double f = 0.0;
+    for (int j = 0; j < n; ++j) {
+      f += c[l][j] * x[j];
+    }
+    for (int i = 0; i < m; ++i) {
+      double r = b[i];
+      for (int j = 0; j < n; ++j) {
+        r -= A[i][j] * x[j];
+      }
+      f += w[l][i] * std::fabs(r);
+    }
+    return f;
+  }
+};
+
+// Random problems of several kinds, all sizes up to 6 x 8 with up to 4 levels: dense real data;
+// rows that some point of the box meets exactly (so level 0 ends at 0, on degenerate vertices);
+// small integer coefficients, repeated rows and zero columns (ties everywhere). Each level weighs
+// some rows, costs some variables, or both; level 0 usually weighs rows, as in the allocator.
+template <typename S>
+Problem randomProblem(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 99);
+  auto round = [](double v) { return static_cast<double>(static_cast<S>(v)); };
+  Problem P;
+  P.m = 1 + pick(rng) % kRows;
+  P.n = 1 + pick(rng) % kStructs;
+  P.levels = 1 + pick(rng) % kLevels;
+  const int kind = pick(rng) % 4;  // 0, 1 dense; 2 rows met in the box; 3 integer, repeated rows
+  for (int j = 0; j < P.n; ++j) {
+    P.lo[j] = round(-0.5 + 0.4 * U(rng));
+    P.hi[j] = round(0.5 + 0.4 * U(rng));
+    if (pick(rng) < 5) {
+      P.hi[j] = P.lo[j];  // a fixed variable
     }
   }
+  for (int i = 0; i < P.m; ++i) {
+    for (int j = 0; j < P.n; ++j) {
+      P.A[i][j] = round(kind == 3 ? static_cast<double>(pick(rng) % 3 - 1) : U(rng));
+    }
+    if (kind == 3 && i > 0 && pick(rng) < 30) {
+      std::copy(P.A[i - 1], P.A[i - 1] + P.n, P.A[i]);
+    }
+    P.b[i] = round(3.0 * U(rng));
+  }
+  if (kind == 2) {  // b = A x0 with x0 in the box
+    double x0[kStructs];
+    for (int j = 0; j < P.n; ++j) {
+      x0[j] = P.lo[j] + (0.5 + 0.5 * U(rng)) * (P.hi[j] - P.lo[j]);
+    }
+    for (int i = 0; i < P.m; ++i) {
+      double v = 0.0;
+      for (int j = 0; j < P.n; ++j) {
+        v += P.A[i][j] * x0[j];
+      }
+      P.b[i] = round(v);
+    }
+  }
+  for (int l = 0; l < P.levels; ++l) {
+    const int what = (l == 0 && pick(rng) < 80) ? 0 : pick(rng) % 3;  // 0 rows, 1 costs, 2 both
+    bool any = false;
+    if (what != 1) {
+      for (int i = 0; i < P.m; ++i) {
+        if (pick(rng) < 60) {
+          P.w[l][i] = pick(rng) < 50 ? 1.0 : round(0.1 + 1.9 * (0.5 + 0.5 * U(rng)));
+          any = true;
+        }
+      }
+    }
+    if (what != 0) {
+      for (int j = 0; j < P.n; ++j) {
+        if (pick(rng) < 60) {
+          P.c[l][j] = round(kind == 3 ? static_cast<double>(pick(rng) % 3 - 1) : U(rng));
+          any = any || P.c[l][j] != 0.0;
+        }
+      }
+    }
+    if (!any) {
+      P.w[l][pick(rng) % P.m] = 1.0;
+    }
+  }
+  P.has_start = pick(rng) < 70;
+  for (int j = 0; j < P.n; ++j) {
+    P.start[j] = round(1.2 * U(rng));  // inside or outside the box
+  }
+  return P;
+}
+
+// The least value of level k, by the textbook solver, over x' = x - lo in [0, hi - lo] (bound rows
+// with slacks s) and elastic slacks p, q >= 0, with each earlier level l held at most at held[l]
+// plus 1e-15 (relative) of room for the solver's own round-off (a row with slack t).
+bool textbookLevel(const Problem& P, int k, const double* held, double* value) {
+  const int m = P.m, n = P.n;
+  const int cols = 2 * n + 2 * m + k;  // x', s, p, q, t
+  const int rows = m + n + k;
+  RealMatrix M = RealMatrix::Zero(rows, cols);
+  RealVector r = RealVector::Zero(rows);
+  // Level l as coefficients on those columns plus a constant (its costs at x = lo).
+  auto level = [&](int l, RealVector* coeffs, Real* constant) {
+    coeffs->setZero(cols);
+    *constant = 0;
+    for (int j = 0; j < n; ++j) {
+      (*coeffs)(j) = P.c[l][j];
+      *constant += static_cast<Real>(P.c[l][j]) * P.lo[j];
+    }
+    for (int i = 0; i < m; ++i) {
+      (*coeffs)(2 * n + i) = P.w[l][i];
+      (*coeffs)(2 * n + m + i) = P.w[l][i];
+    }
+  };
+  for (int i = 0; i < m; ++i) {
+    r(i) = P.b[i];
+    for (int j = 0; j < n; ++j) {
+      M(i, j) = P.A[i][j];
+      r(i) -= static_cast<Real>(P.A[i][j]) * P.lo[j];
+    }
+    M(i, 2 * n + i) = -1;
+    M(i, 2 * n + m + i) = 1;
+  }
+  for (int j = 0; j < n; ++j) {
+    M(m + j, j) = 1;
+    M(m + j, n + j) = 1;
+    r(m + j) = static_cast<Real>(P.hi[j]) - P.lo[j];
+  }
+  for (int l = 0; l < k; ++l) {
+    RealVector coeffs;
+    Real constant = 0;
+    level(l, &coeffs, &constant);
+    M.row(m + n + l) = coeffs.transpose();
+    M(m + n + l, 2 * n + 2 * m + l) = 1;
+    r(m + n + l) = held[l] + 1e-15L * (1 + std::fabs(static_cast<Real>(held[l]))) - constant;
+  }
+  RealVector cost;
+  Real constant = 0;
+  level(k, &cost, &constant);
+  Real v = 0;
+  if (!TextbookSimplex::minimize(M, r, cost, &v)) {
+    return false;
+  }
+  *value = static_cast<double>(v + constant);
+  return true;
+}
+
+// The library's answer on the first `levels` levels of P.
+template <typename S>
+typename LexicographicSimplex<S, kRows, kStructs, kLevels>::Status libraryAnswer(
+    const Problem& P, int levels, double* x) {
+  LexicographicSimplex<S, kRows, kStructs, kLevels> lp;
+  lp.reset(P.m, P.n, levels);
+  for (int i = 0; i < P.m; ++i) {
+    for (int j = 0; j < P.n; ++j) {
+      lp.setCoefficient(i, j, static_cast<S>(P.A[i][j]));
+    }
+    lp.setRhs(i, static_cast<S>(P.b[i]));
+    for (int l = 0; l < levels; ++l) {
+      lp.setWeight(l, i, static_cast<S>(P.w[l][i]));
+    }
+  }
+  for (int j = 0; j < P.n; ++j) {
+    lp.setBounds(j, static_cast<S>(P.lo[j]), static_cast<S>(P.hi[j]));
+    for (int l = 0; l < levels; ++l) {
+      lp.setCost(l, j, static_cast<S>(P.c[l][j]));
+    }
+    if (P.has_start) {
+      lp.setStart(j, static_cast<S>(P.start[j]));
+    }
+  }
+  const auto status = lp.solve(256);
+  for (int j = 0; j < P.n; ++j) {
+    x[j] = static_cast<double>(lp.x(j));
+  }
+  return status;
+}
+
+// Allowed difference in a level's value, relative to 1 + |value|. Float carries the solver's 1e-5
+// cost tolerance (a column whose reduced cost is below it is not fixed, and may move by up to the
+// box width afterwards) and single-precision data; double its 1e-11. Some random problems amplify
+// an earlier level's slack a thousandfold in a later level's optimum. Over 100,000 problems per
+// type the largest differences seen were 1.9e-5 (float) and 4e-11 (double).
+template <typename S>
+double levelTolerance(double value) {
+  return (sizeof(S) == 4 ? 2e-4 : 1e-9) * (1.0 + std::fabs(value));
+}
+
+}  // namespace
+
+// The textbook solver itself, on the hand-solved two-level example: level 0 (the row met) is 0, and
+// level 1 with it held is -(1 + 2 * 3) = -7; with the row left free it would be -(3 + 2 * 3) = -9.
+TEST(TextbookSimplex, SolvesTheTwoLevelExample) {
+  Problem P;
+  P.m = 1;
+  P.n = 2;
+  P.levels = 2;
+  P.A[0][0] = P.A[0][1] = 1.0;
+  P.b[0] = 4.0;
+  P.w[0][0] = 1.0;
+  P.lo[0] = P.lo[1] = 0.0;
+  P.hi[0] = P.hi[1] = 3.0;
+  P.c[1][0] = -1.0;
+  P.c[1][1] = -2.0;
+  double v = 1.0;
+  ASSERT_TRUE(textbookLevel(P, 0, nullptr, &v));
+  EXPECT_NEAR(v, 0.0, 1e-12);
+  const double held = 0.0;
+  ASSERT_TRUE(textbookLevel(P, 1, &held, &v));
+  EXPECT_NEAR(v, -7.0, 1e-12);
+  const double loose = 2.0;
+  ASSERT_TRUE(textbookLevel(P, 1, &loose, &v));
+  EXPECT_NEAR(v, -9.0, 1e-12);
+}
+
+// The library's answer is lexicographically optimal, checked level by level against the textbook
+// solver from two sides. From above: level k is no worse than the lexicographic optimum s_k (level
+// k minimized with every earlier level held at its own optimum s_l), so neither a poor level nor a
+// level bought by giving up an earlier one passes. From below, a consistency check of both solvers:
+// level k is no better than the least value g_k with the earlier levels held where the library
+// left them (a set its answer lies in). Between the two, float's round-off on an earlier level,
+// which a later level can amplify either way, is not counted against it. The answer lies in its box.
+TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheTextbookSolver) {
+  using S = TypeParam;
+  std::mt19937 rng(sizeof(S) == 4 ? 11u : 12u);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Problem P = randomProblem<S>(rng);
+    double x[kStructs];
+    ASSERT_EQ(libraryAnswer<S>(P, P.levels, x), TestFixture::Lp::Status::Optimal) << trial;
+    for (int j = 0; j < P.n; ++j) {
+      ASSERT_GE(x[j], P.lo[j]) << trial;
+      ASSERT_LE(x[j], P.hi[j]) << trial;
+    }
+    double reached[kLevels];
+    double optimum[kLevels];
+    for (int k = 0; k < P.levels; ++k) {
+      reached[k] = P.objective(k, x);
+      ASSERT_TRUE(textbookLevel(P, k, optimum, &optimum[k])) << trial;
+      double given_reached = 0.0;
+      ASSERT_TRUE(textbookLevel(P, k, reached, &given_reached)) << trial;
+      ASSERT_LE(reached[k], optimum[k] + levelTolerance<S>(optimum[k]))
+          << "trial " << trial << " level " << k << " of " << P.levels;
+      ASSERT_GE(reached[k], given_reached - levelTolerance<S>(given_reached))
+          << "trial " << trial << " level " << k << " of " << P.levels;
+    }
+  }
+}
+
+// Solving more levels never makes an earlier one worse: level k's value after all levels is no
+// worse than its value when the library solves levels 0..k only (where k is the last level).
+TYPED_TEST(Simplex, LaterLevelsNeverWorsenAnEarlierOne) {
+  using S = TypeParam;
+  std::mt19937 rng(sizeof(S) == 4 ? 21u : 22u);
+  int compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Problem P = randomProblem<S>(rng);
+    double all[kStructs];
+    ASSERT_EQ(libraryAnswer<S>(P, P.levels, all), TestFixture::Lp::Status::Optimal) << trial;
+    for (int k = 0; k + 1 < P.levels; ++k) {
+      double prefix[kStructs];
+      ASSERT_EQ(libraryAnswer<S>(P, k + 1, prefix), TestFixture::Lp::Status::Optimal) << trial;
+      const double alone = P.objective(k, prefix);
+      EXPECT_LE(P.objective(k, all), alone + levelTolerance<S>(alone))
+          << "trial " << trial << " level " << k << " of " << P.levels;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 3000);  // (about 1.5 earlier levels per problem)
 }
