@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <string>
 
@@ -47,6 +48,86 @@ struct Sim {
   FlightController fc;
   RigidBody body;
   uint64_t t_us{1000000};
+};
+
+// Every rotor's command range from the parameters: [CA_ROTORn_MIN, 1], or [-1, 1] for a rotor whose
+// CA_R_REV bit is set; the unused entries must stay 0.
+class RotorRanges {
+ public:
+  explicit RotorRanges(const ParameterStore& p) {
+    float count = 0.f, rev = 0.f;
+    EXPECT_TRUE(p.getByName("CA_ROTOR_COUNT", &count));
+    EXPECT_TRUE(p.getByName("CA_R_REV", &rev));
+    count_ = static_cast<int>(count);
+    for (int i = 0; i < count_; ++i) {
+      const std::string name = "CA_ROTOR" + std::to_string(i) + "_MIN";
+      EXPECT_TRUE(p.getByName(name.c_str(), &lo_[static_cast<size_t>(i)])) << name;
+      if ((static_cast<int>(rev) >> i) & 1) {
+        lo_[static_cast<size_t>(i)] = -1.f;
+      }
+    }
+  }
+  // Counts the commands of `out` outside their range.
+  void check(const FlightControllerOutput& out) {
+    ++checked_;
+    if (out.count != count_) {
+      ++violations_;
+    }
+    for (int i = 0; i < kMaxRotors; ++i) {
+      const float u = out.u[static_cast<size_t>(i)];
+      const bool ok = i < count_ ? (u >= lo_[static_cast<size_t>(i)] && u <= 1.f) : u == 0.f;
+      violations_ += ok ? 0 : 1;
+    }
+  }
+  int violations() const { return violations_; }
+  int checked() const { return checked_; }
+
+ private:
+  int count_{0};
+  std::array<float, kMaxRotors> lo_{};
+  int violations_{0};
+  int checked_{0};
+};
+
+// Minimum-tilt's character, checked at every attitude update against the desired thrust F_des
+// (paper section 3): when the lateral limit takes the horizontal demand, level; otherwise it tilts
+// toward the demand's horizontal direction, by less than full-tilt's chi (the angle of F_des from the
+// vertical), just so much that the rest, |F_des| sin(mu) with mu = chi - lambda, is what the
+// lateral limit gives at that attitude's normal thrust |F_des| cos(mu), in the body direction of
+// the demand. Worst values seen.
+struct MinimumTiltWatch {
+  explicit MinimumTiltWatch(const LateralThrustLimit& limit) : limit_(limit) {}
+  void check(const FlightControllerOutput& o) {
+    const Vec3& f = o.thrust_ned;
+    const float f_norm = f.norm();
+    const float f_hor = std::hypot(f.x(), f.y());
+    const float chi = std::atan2(f_hor, -f.z());
+    const Tilt t = o.attitude_sp.tilt();
+    over_full_tilt = std::fmax(over_full_tilt, t.angle - chi);
+    if (o.attitude_sp.flags & kAttMinTiltLateralOnly) {
+      ++level;
+      level_tilt = std::fmax(level_tilt, t.angle);
+      return;
+    }
+    if (t.angle < deg2rad(0.5f)) {
+      return;  // (direction ill-defined)
+    }
+    ++tilted;
+    const float heading = std::atan2(f.y(), f.x());
+    direction_error = std::fmax(direction_error, std::fabs(wrapPi(t.direction - heading)));
+    const float mu = chi - t.angle;
+    const float limit = limit_.maxLateral(heading - o.yaw_sp, f_norm * std::cos(mu));
+    lateral_error = std::fmax(lateral_error, std::fabs(f_norm * std::sin(mu) - limit) / limit);
+  }
+  int level{0};
+  int tilted{0};
+  float level_tilt{0.f};
+  float over_full_tilt{-1.f};
+  float direction_error{0.f};
+  float lateral_error{0.f};
+
+ private:
+  const LateralThrustLimit& limit_;
 };
 
 TrajectorySetpoint positionSetpoint(const Vec3& p, float yaw = 0.f) {
@@ -130,8 +211,11 @@ TEST(FlightController, TakeoffHoverAndLand) {
   for (float u : s.fc.output().u) EXPECT_EQ(u, 0.f);
 }
 
-// Hover and a position step converge with each attitude strategy; the strategies show their
-// character on the way (zero-tilt stays level, full-tilt leans).
+// Hover and a position step converge with each attitude strategy, every rotor command within its
+// CA_ROTORn limits all along; the strategies show their character on the way: zero-tilt stays level,
+// full-tilt leans, minimum-tilt is level while the lateral limit takes the demand and otherwise
+// leans less than full-tilt would (MinimumTiltWatch; the paper's numbers in
+// MinimumTiltTiltsOnlyForWhatLateralThrustCannotGive).
 class StrategyTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(StrategyTest, HoverAndStepConverge) {
@@ -155,11 +239,20 @@ TEST_P(StrategyTest, HoverAndStepConverge) {
   if (mode == 5) sp.attitude = quatFromEuler(deg2rad(3.f), 0.f, 0.3f);  // full pose
   s.fc.setSetpoint(sp);
   float max_tilt = 0.f;
+  RotorRanges ranges(s.params);
+  int invalid = 0;
+  MinimumTiltWatch min_tilt(s.fc.lateralLimit());
   s.run(25.0, [&](const FlightControllerOutput& o) {
-    EXPECT_TRUE(o.u[0] >= 0.f && o.u[0] <= 1.f);
-    EXPECT_FALSE(o.flags & kFcSetpointInvalid);
+    ranges.check(o);
+    invalid += (o.flags & kFcSetpointInvalid) ? 1 : 0;
     max_tilt = std::fmax(max_tilt, o.attitude_sp.tilt().angle);
+    if (mode == 1 && (o.flags & kFcRanAttitude)) {
+      min_tilt.check(o);
+    }
   });
+  EXPECT_EQ(ranges.violations(), 0) << "rotor commands outside CA_ROTORn_MIN..1, mode " << mode;
+  EXPECT_EQ(ranges.checked(), 25000);
+  EXPECT_EQ(invalid, 0) << "mode " << mode;
   EXPECT_LT(s.error(target).norm(), 0.05) << "mode " << mode;
   EXPECT_LT(s.body.velocity.norm(), 0.05) << "mode " << mode;
   const Vec3 e = eulerFromQuat(s.body.attitude.cast<float>());
@@ -170,6 +263,14 @@ TEST_P(StrategyTest, HoverAndStepConverge) {
     case 0:  // full-tilt leans into the step
       EXPECT_GT(max_tilt, deg2rad(5.f));
       EXPECT_LT(tilt_now, deg2rad(0.5f));
+      break;
+    case 1:  // minimum-tilt: both regimes occur on the step (the tilted one for the first 0.1-0.25 s)
+      EXPECT_GT(min_tilt.level, 100);
+      EXPECT_GE(min_tilt.tilted, 10);
+      EXPECT_LT(min_tilt.level_tilt, deg2rad(0.01f));
+      EXPECT_LT(min_tilt.over_full_tilt, 1e-4f);
+      EXPECT_LT(min_tilt.direction_error, deg2rad(0.5f));
+      EXPECT_LT(min_tilt.lateral_error, 0.01f);
       break;
     case 2:  // zero-tilt stays level throughout
       EXPECT_LT(max_tilt, deg2rad(0.01f));
@@ -191,6 +292,64 @@ TEST_P(StrategyTest, HoverAndStepConverge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllAttitudeStrategies, StrategyTest, ::testing::Range(0, 6));
+
+// Minimum-tilt (paper section 3) holding position against a steady wind force, with the paper's
+// constant lateral limit FA_LAT_MAX = 0.12 (16.44 N, within what the airframe has in every direction):
+// - 8 N of wind fits the limit: zero tilt, the lateral thrust does it all;
+// - 30 N does not: the tilt is lambda = chi - mu with chi = atan(30 / 72.83) = 22.39 deg (the tilt
+//   full-tilt flies in the same wind) and mu = asin(16.44 / |F|), |F| = sqrt(30^2 + 72.83^2) =
+//   78.77 N: mu = 12.05 deg, lambda = 10.34 deg, leaning the same way as full-tilt.
+TEST(FlightController, MinimumTiltTiltsOnlyForWhatLateralThrustCannotGive) {
+  const double weight = 7.427 * static_cast<double>(kGravity);
+  struct Hold {
+    float tilt_sp;
+    float tilt;  // of the vehicle
+    float direction;
+    uint16_t flags;
+    int violations;
+  };
+  auto hold = [&](int mode, double wind_n) {
+    Sim s;
+    ParamId att_mode{};
+    EXPECT_TRUE(findParam("FA_ATT_MODE", &att_mode));
+    EXPECT_TRUE(s.params.setInt(att_mode, mode).ok);
+    EXPECT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, 0.12f).ok);
+    EXPECT_TRUE(s.init());
+    EXPECT_TRUE(s.takeoff());
+    const Vec3 target(0.f, 0.f, -2.5f);
+    s.fc.setSetpoint(positionSetpoint(target));
+    s.body.wind_force = Eigen::Vector3d(0.0, wind_n, 0.0);  // from the west: thrust must lean west
+    RotorRanges ranges(s.params);
+    s.run(20.0, [&](const FlightControllerOutput& o) { ranges.check(o); });
+    EXPECT_LT(s.error(target).norm(), 0.05) << mode << " " << wind_n;
+    const Tilt t = s.fc.output().attitude_sp.tilt();
+    return Hold{t.angle, tiltOf(s.body.attitude.cast<float>()).angle, t.direction,
+                s.fc.output().attitude_sp.flags, ranges.violations()};
+  };
+
+  const Hold light = hold(1, 8.0);
+  EXPECT_LT(light.tilt_sp, deg2rad(0.01f));
+  EXPECT_LT(light.tilt, deg2rad(0.05f));
+  EXPECT_TRUE(light.flags & kAttMinTiltLateralOnly);
+  EXPECT_EQ(light.violations, 0);
+
+  const Hold strong = hold(1, 30.0);
+  const Hold full = hold(0, 30.0);
+  const double f_norm = std::hypot(30.0, weight);
+  const double chi = std::atan2(30.0, weight);
+  const double mu = std::asin(0.12 * 6.0 * 26.365 * std::cos(deg2rad(30.0)) / f_norm);
+  EXPECT_NEAR(chi, deg2rad(22.39), deg2rad(0.01));
+  EXPECT_NEAR(chi - mu, deg2rad(10.34), deg2rad(0.01));
+  EXPECT_FALSE(strong.flags & kAttMinTiltLateralOnly);
+  EXPECT_NEAR(strong.tilt_sp, chi - mu, deg2rad(0.2));
+  EXPECT_NEAR(strong.tilt, chi - mu, deg2rad(0.3));
+  EXPECT_NEAR(full.tilt_sp, chi, deg2rad(0.2));
+  EXPECT_LT(strong.tilt_sp, full.tilt_sp - deg2rad(10.f));
+  EXPECT_NEAR(strong.direction, deg2rad(-90.f), deg2rad(1.f));  // leaning west, as full-tilt
+  EXPECT_NEAR(wrapPi(strong.direction - full.direction), 0.f, deg2rad(1.f));
+  EXPECT_EQ(strong.violations, 0);
+  EXPECT_EQ(full.violations, 0);
+}
 
 // Switching FA_ATT_MODE and FA_THR_MODE in flight: taken up at the next update, the attitude setpoint
 // never steps faster than FA_SW_RATE, and the vehicle keeps its position.
