@@ -3,123 +3,26 @@
 // yaw, then thrust z, then lateral thrust), over commands in [u_min, 1]: achieve s times the level's
 // demand with the largest s in [0, 1], without changing what the earlier levels achieved (so each
 // level keeps its demand's direction); if no s can be met, the least L1 distance from the segment
-// {s d, s in [0, 1]} instead. The reference solves it in double with its own dense simplex (standard
-// form, Bland's rule, one LP per objective with the earlier optima as constraints), independent of
-// the library's bounded lexicographic simplex.
+// {s d, s in [0, 1]} instead. The reference solves it in double with the tests' dense simplex
+// (support/dense_simplex.hpp: standard form, Bland's rule, one LP per objective with the earlier
+// optima as constraints), independent of the library's bounded lexicographic simplex.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
-#include <stdexcept>
 #include <vector>
 
 #include "airframe_files.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
+#include "support/dense_simplex.hpp"
 
 using namespace fullact;
 
 namespace {
 
-// min c.x s.t. T x = rhs, x >= 0, from a given feasible basis. Rows can be appended with their own
-// slack as basic variable (kept feasible by construction).
-class DenseSimplex {
- public:
-  DenseSimplex(int cols) : n_(cols) {}
-  void addRow(const std::vector<double>& a, double rhs, int basic_col) {
-    std::vector<double> row(a);
-    row.push_back(rhs);
-    // Express in the current basis.
-    for (size_t i = 0; i < T_.size(); ++i) {
-      const double f = row[static_cast<size_t>(basis_[i])];
-      if (f != 0.0) {
-        for (int j = 0; j <= n_; ++j) {
-          row[static_cast<size_t>(j)] -= f * T_[i][static_cast<size_t>(j)];
-        }
-      }
-    }
-    const double piv = row[static_cast<size_t>(basic_col)];
-    for (double& v : row) {
-      v /= piv;
-    }
-    if (row[static_cast<size_t>(n_)] < -1e-9) {
-      throw std::runtime_error("appended row is infeasible");
-    }
-    T_.push_back(row);
-    basis_.push_back(basic_col);
-  }
-  double minimize(const std::vector<double>& c) {
-    const size_t m = T_.size();
-    for (int iter = 0; iter < 100000; ++iter) {
-      int enter = -1;
-      for (int j = 0; j < n_ && enter < 0; ++j) {
-        double rc = c[static_cast<size_t>(j)];
-        for (size_t i = 0; i < m; ++i) {
-          rc -= c[static_cast<size_t>(basis_[i])] * T_[i][static_cast<size_t>(j)];
-        }
-        if (rc < -1e-10) {
-          enter = j;
-        }
-      }
-      if (enter < 0) {
-        double f = 0.0;
-        for (size_t i = 0; i < m; ++i) {
-          f += c[static_cast<size_t>(basis_[i])] * T_[i][static_cast<size_t>(n_)];
-        }
-        return f;
-      }
-      int leave = -1;
-      double best = 0.0;
-      for (size_t i = 0; i < m; ++i) {
-        const double a = T_[i][static_cast<size_t>(enter)];
-        if (a > 1e-12) {
-          const double r = T_[i][static_cast<size_t>(n_)] / a;
-          if (leave < 0 || r < best - 1e-15 ||
-              (r <= best + 1e-15 && basis_[i] < basis_[static_cast<size_t>(leave)])) {
-            leave = static_cast<int>(i);
-            best = r;
-          }
-        }
-      }
-      if (leave < 0) {
-        throw std::runtime_error("unbounded");
-      }
-      auto& pr = T_[static_cast<size_t>(leave)];
-      const double piv = pr[static_cast<size_t>(enter)];
-      for (double& v : pr) {
-        v /= piv;
-      }
-      for (size_t i = 0; i < m; ++i) {
-        if (static_cast<int>(i) == leave) {
-          continue;
-        }
-        const double f = T_[i][static_cast<size_t>(enter)];
-        if (f != 0.0) {
-          for (int j = 0; j <= n_; ++j) {
-            T_[i][static_cast<size_t>(j)] -= f * pr[static_cast<size_t>(j)];
-          }
-        }
-      }
-      basis_[static_cast<size_t>(leave)] = enter;
-    }
-    throw std::runtime_error("no convergence");
-  }
-  // Value of column j at the current basic solution.
-  double value(int j) const {
-    for (size_t i = 0; i < T_.size(); ++i) {
-      if (basis_[i] == j) {
-        return T_[i][static_cast<size_t>(n_)];
-      }
-    }
-    return 0.0;
-  }
-
- private:
-  int n_;
-  std::vector<std::vector<double>> T_;
-  std::vector<int> basis_;
-};
+using DenseSimplex = test::DenseSimplex<double>;
 
 struct Reference {
   Eigen::Matrix<double, 6, 1> achieved;

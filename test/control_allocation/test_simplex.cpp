@@ -1,16 +1,19 @@
 // LexicographicSimplex on small problems solved by hand, in float and in double: levels in order,
 // finished levels kept, infeasible rows met as nearly as possible, warm starts, bad input, the
 // iteration cap. Then thousands of random problems checked level by level against an independent
-// solver written here (a dense textbook two-phase simplex in double), and against the library
-// itself solving only a prefix of the levels: a later level never makes an earlier one worse.
+// solver (the tests' dense textbook simplex, support/dense_simplex.hpp, in long double), and against
+// the library itself solving only a prefix of the levels: a later level never makes an earlier one
+// worse.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
+#include <exception>
 #include <random>
 #include <vector>
 
 #include "fullact/control_allocation/LexicographicSimplex.hpp"
+#include "support/dense_simplex.hpp"
 
 using namespace fullact;
 
@@ -145,138 +148,9 @@ TYPED_TEST(Simplex, IterationCapLeavesABoundedIterate) {
 }
 
 
-// ---- random problems against an independent solver ----------------------------------------------
+// ---- random problems against an independent solver --------------------------------------------
 
 namespace {
-
-// A dense textbook two-phase simplex: minimize cost^T z subject to M z = r, z >= 0, with Bland's
-// rule throughout (it cannot cycle) and the reduced costs recomputed from the tableau at every
-// step. Deliberately unlike the library's method: bounds are explicit rows, there are no elastic
-// slacks, and a phase 1 on artificial variables finds the first vertex. In long double (64-bit
-// mantissa), so that its own round-off stays far below what it is asked to judge.
-using Real = long double;
-using RealMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
-using RealVector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
-
-class TextbookSimplex {
- public:
-  // False if infeasible, unbounded or not finished in 5000 pivots; else the optimal value.
-  static bool minimize(RealMatrix M, RealVector r, const RealVector& cost, Real* value) {
-    const int rows = static_cast<int>(M.rows());
-    const int n = static_cast<int>(M.cols());
-    for (int i = 0; i < rows; ++i) {
-      if (r(i) < 0) {
-        M.row(i) *= -1;
-        r(i) = -r(i);
-      }
-    }
-    TextbookSimplex t(rows, n);
-    t.T_.leftCols(n) = M;
-    t.T_.middleCols(n, rows).setIdentity();
-    t.T_.col(n + rows) = r;
-    for (int i = 0; i < rows; ++i) {
-      t.basis_[static_cast<size_t>(i)] = n + i;
-    }
-    RealVector phase1 = RealVector::Zero(n + rows);
-    phase1.tail(rows).setOnes();
-    if (!t.run(phase1, n + rows) || t.value(phase1) > kFeasible) {
-      return false;
-    }
-    // Artificial variables still basic (at 0) leave for any usable column; a row with none is
-    // redundant and keeps its artificial at 0 (no entering column has an entry there).
-    for (int i = 0; i < rows; ++i) {
-      if (t.basis_[static_cast<size_t>(i)] < n) {
-        continue;
-      }
-      for (int j = 0; j < n; ++j) {
-        if (std::fabs(t.T_(i, j)) > kPivot) {
-          t.pivot(i, j);
-          break;
-        }
-      }
-    }
-    RealVector phase2 = RealVector::Zero(n + rows);
-    phase2.head(n) = cost;
-    if (!t.run(phase2, n)) {
-      return false;
-    }
-    *value = t.value(phase2);
-    return true;
-  }
-
- private:
-  static constexpr Real kCost = 1e-15L;      // entering: reduced cost below -kCost
-  static constexpr Real kPivot = 1e-12L;     // least usable pivot
-  static constexpr Real kZero = 1e-16L;      // a right-hand side this small is 0
-  static constexpr Real kFeasible = 1e-13L;  // phase 1's largest accepted infeasibility
-
-  TextbookSimplex(int rows, int n)
-      : T_(RealMatrix::Zero(rows, n + rows + 1)), basis_(static_cast<size_t>(rows)) {}
-
-  Real value(const RealVector& cost) const {
-    Real v = 0;
-    for (size_t i = 0; i < basis_.size(); ++i) {
-      v += cost(basis_[i]) * T_(static_cast<int>(i), T_.cols() - 1);
-    }
-    return v;
-  }
-  void pivot(int row, int col) {
-    T_.row(row) /= T_(row, col);
-    for (int i = 0; i < T_.rows(); ++i) {
-      if (i != row && T_(i, col) != 0) {
-        T_.row(i) -= T_(i, col) * T_.row(row);
-      }
-    }
-    basis_[static_cast<size_t>(row)] = col;
-  }
-  // Pivots until no column below `columns` has a negative reduced cost. Right-hand sides within
-  // kZero of zero are set to zero after each pivot, so that degenerate steps tie exactly and
-  // Bland's rule keeps its guarantee against cycling (round-off alone made it cycle).
-  bool run(const RealVector& cost, int columns) {
-    const int rhs = static_cast<int>(T_.cols()) - 1;
-    for (int it = 0; it < 5000; ++it) {
-      int enter = -1;
-      for (int j = 0; j < columns && enter < 0; ++j) {
-        Real d = cost(j);
-        for (size_t i = 0; i < basis_.size(); ++i) {
-          d -= cost(basis_[i]) * T_(static_cast<int>(i), j);
-        }
-        if (d < -kCost) {
-          enter = j;
-        }
-      }
-      if (enter < 0) {
-        return true;
-      }
-      int leave = -1;
-      Real best = 0;
-      for (int i = 0; i < T_.rows(); ++i) {
-        if (T_(i, enter) <= kPivot) {
-          continue;
-        }
-        const Real ratio = T_(i, rhs) / T_(i, enter);
-        if (leave < 0 || ratio < best ||
-            (ratio == best && basis_[static_cast<size_t>(i)] < basis_[static_cast<size_t>(leave)])) {
-          leave = i;
-          best = ratio;
-        }
-      }
-      if (leave < 0) {
-        return false;  // unbounded
-      }
-      pivot(leave, enter);
-      for (int i = 0; i < T_.rows(); ++i) {
-        if (std::fabs(T_(i, rhs)) < kZero) {
-          T_(i, rhs) = 0;
-        }
-      }
-    }
-    return false;
-  }
-
-  RealMatrix T_;
-  std::vector<int> basis_;
-};
 
 constexpr int kRows = 6;
 constexpr int kStructs = 8;
@@ -382,59 +256,54 @@ Problem randomProblem(std::mt19937& rng) {
   return P;
 }
 
-// The least value of level k, by the textbook solver, over x' = x - lo in [0, hi - lo] (bound rows
-// with slacks s) and elastic slacks p, q >= 0, with each earlier level l held at most at held[l]
-// plus 1e-15 (relative) of room for the solver's own round-off (a row with slack t).
-bool textbookLevel(const Problem& P, int k, const double* held, double* value) {
+// The least value of each level in turn, by the tests' dense simplex in long double (a 64-bit
+// mantissa, so that its own round-off stays far below what it judges). Columns: x' = x - lo with box
+// rows x' + s = hi - lo, the elastic slacks p, q (the starting basis takes q_i or p_i by the sign of
+// row i's residual at x = lo), and a slack t_l per held level. Once level k is minimized it is held,
+// for the levels after it, at most at hold(k, its least value), plus 1e-15 (relative) of room for
+// the solver's round-off: at the least value itself for the lexicographic optimum, or elsewhere.
+template <typename Hold>
+std::vector<double> textbookLevels(const Problem& P, Hold hold) {
+  using Real = long double;
   const int m = P.m, n = P.n;
-  const int cols = 2 * n + 2 * m + k;  // x', s, p, q, t
-  const int rows = m + n + k;
-  RealMatrix M = RealMatrix::Zero(rows, cols);
-  RealVector r = RealVector::Zero(rows);
-  // Level l as coefficients on those columns plus a constant (its costs at x = lo).
-  auto level = [&](int l, RealVector* coeffs, Real* constant) {
-    coeffs->setZero(cols);
-    *constant = 0;
-    for (int j = 0; j < n; ++j) {
-      (*coeffs)(j) = P.c[l][j];
-      *constant += static_cast<Real>(P.c[l][j]) * P.lo[j];
-    }
-    for (int i = 0; i < m; ++i) {
-      (*coeffs)(2 * n + i) = P.w[l][i];
-      (*coeffs)(2 * n + m + i) = P.w[l][i];
-    }
-  };
+  const int cp = 2 * n, cq = 2 * n + m, ct = 2 * n + 2 * m;  // (x' from 0, s from n)
+  const int cols = ct + P.levels;
+  test::DenseSimplex<Real> lp(cols);
   for (int i = 0; i < m; ++i) {
-    r(i) = P.b[i];
+    std::vector<Real> row(static_cast<size_t>(cols), 0);
+    Real r = P.b[i];
     for (int j = 0; j < n; ++j) {
-      M(i, j) = P.A[i][j];
-      r(i) -= static_cast<Real>(P.A[i][j]) * P.lo[j];
+      row[static_cast<size_t>(j)] = P.A[i][j];
+      r -= static_cast<Real>(P.A[i][j]) * P.lo[j];
     }
-    M(i, 2 * n + i) = -1;
-    M(i, 2 * n + m + i) = 1;
+    row[static_cast<size_t>(cp + i)] = -1;
+    row[static_cast<size_t>(cq + i)] = 1;
+    lp.addRow(row, r, r >= 0 ? cq + i : cp + i);
   }
   for (int j = 0; j < n; ++j) {
-    M(m + j, j) = 1;
-    M(m + j, n + j) = 1;
-    r(m + j) = static_cast<Real>(P.hi[j]) - P.lo[j];
+    std::vector<Real> row(static_cast<size_t>(cols), 0);
+    row[static_cast<size_t>(j)] = 1;
+    row[static_cast<size_t>(n + j)] = 1;
+    lp.addRow(row, static_cast<Real>(P.hi[j]) - P.lo[j], n + j);
   }
-  for (int l = 0; l < k; ++l) {
-    RealVector coeffs;
-    Real constant = 0;
-    level(l, &coeffs, &constant);
-    M.row(m + n + l) = coeffs.transpose();
-    M(m + n + l, 2 * n + 2 * m + l) = 1;
-    r(m + n + l) = held[l] + 1e-15L * (1 + std::fabs(static_cast<Real>(held[l]))) - constant;
+  std::vector<double> least;
+  for (int k = 0; k < P.levels; ++k) {
+    std::vector<Real> c(static_cast<size_t>(cols), 0);
+    Real constant = 0;  // the level's costs at x = lo
+    for (int j = 0; j < n; ++j) {
+      c[static_cast<size_t>(j)] = P.c[k][j];
+      constant += static_cast<Real>(P.c[k][j]) * P.lo[j];
+    }
+    for (int i = 0; i < m; ++i) {
+      c[static_cast<size_t>(cp + i)] = P.w[k][i];
+      c[static_cast<size_t>(cq + i)] = P.w[k][i];
+    }
+    least.push_back(static_cast<double>(lp.minimize(c) + constant));
+    const Real held = hold(k, least.back());
+    c[static_cast<size_t>(ct + k)] = 1;
+    lp.addRow(c, held + 1e-15L * (1 + std::fabs(held)) - constant, ct + k);
   }
-  RealVector cost;
-  Real constant = 0;
-  level(k, &cost, &constant);
-  Real v = 0;
-  if (!TextbookSimplex::minimize(M, r, cost, &v)) {
-    return false;
-  }
-  *value = static_cast<double>(v + constant);
-  return true;
+  return least;
 }
 
 // The library's answer on the first `levels` levels of P.
@@ -480,9 +349,9 @@ double levelTolerance(double value) {
 
 }  // namespace
 
-// The textbook solver itself, on the hand-solved two-level example: level 0 (the row met) is 0, and
-// level 1 with it held is -(1 + 2 * 3) = -7; with the row left free it would be -(3 + 2 * 3) = -9.
-TEST(TextbookSimplex, SolvesTheTwoLevelExample) {
+// The oracle itself, on the hand-solved two-level example: level 0 (the row met) is 0, and level 1
+// with it held is -(1 + 2 * 3) = -7; with the row's error allowed up to 2 it is -(3 + 2 * 3) = -9.
+TEST(SimplexOracle, SolvesTheTwoLevelExample) {
   Problem P;
   P.m = 1;
   P.n = 2;
@@ -494,25 +363,22 @@ TEST(TextbookSimplex, SolvesTheTwoLevelExample) {
   P.hi[0] = P.hi[1] = 3.0;
   P.c[1][0] = -1.0;
   P.c[1][1] = -2.0;
-  double v = 1.0;
-  ASSERT_TRUE(textbookLevel(P, 0, nullptr, &v));
-  EXPECT_NEAR(v, 0.0, 1e-12);
-  const double held = 0.0;
-  ASSERT_TRUE(textbookLevel(P, 1, &held, &v));
-  EXPECT_NEAR(v, -7.0, 1e-12);
-  const double loose = 2.0;
-  ASSERT_TRUE(textbookLevel(P, 1, &loose, &v));
-  EXPECT_NEAR(v, -9.0, 1e-12);
+  const std::vector<double> strict = textbookLevels(P, [](int, double least) { return least; });
+  EXPECT_NEAR(strict[0], 0.0, 1e-12);
+  EXPECT_NEAR(strict[1], -7.0, 1e-12);
+  const std::vector<double> loose = textbookLevels(P, [](int, double) { return 2.0; });
+  EXPECT_NEAR(loose[0], 0.0, 1e-12);
+  EXPECT_NEAR(loose[1], -9.0, 1e-12);
 }
 
-// The library's answer is lexicographically optimal, checked level by level against the textbook
-// solver from two sides. From above: level k is no worse than the lexicographic optimum s_k (level
-// k minimized with every earlier level held at its own optimum s_l), so neither a poor level nor a
-// level bought by giving up an earlier one passes. From below, a consistency check of both solvers:
-// level k is no better than the least value g_k with the earlier levels held where the library
-// left them (a set its answer lies in). Between the two, float's round-off on an earlier level,
-// which a later level can amplify either way, is not counted against it. The answer lies in its box.
-TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheTextbookSolver) {
+// The library's answer is lexicographically optimal, checked level by level against the oracle from
+// two sides. From above: level k is no worse than the lexicographic optimum s_k (level k minimized
+// with every earlier level held at its own optimum), so neither a poor level nor a level bought by
+// giving up an earlier one passes. From below, a consistency check of both solvers: level k is no
+// better than the least value g_k with the earlier levels held where the library left them (a set
+// its answer lies in). Between the two, float's round-off on an earlier level, which a later level
+// can amplify either way, is not counted against it. The answer lies in its box.
+TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheOracle) {
   using S = TypeParam;
   std::mt19937 rng(sizeof(S) == 4 ? 11u : 12u);
   for (int trial = 0; trial < 3000; ++trial) {
@@ -524,15 +390,21 @@ TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheTextbookSolver) {
       ASSERT_LE(x[j], P.hi[j]) << trial;
     }
     double reached[kLevels];
-    double optimum[kLevels];
     for (int k = 0; k < P.levels; ++k) {
       reached[k] = P.objective(k, x);
-      ASSERT_TRUE(textbookLevel(P, k, optimum, &optimum[k])) << trial;
-      double given_reached = 0.0;
-      ASSERT_TRUE(textbookLevel(P, k, reached, &given_reached)) << trial;
-      ASSERT_LE(reached[k], optimum[k] + levelTolerance<S>(optimum[k]))
+    }
+    std::vector<double> optimum, given_reached;
+    try {
+      optimum = textbookLevels(P, [](int, double least) { return least; });
+      given_reached = textbookLevels(P, [&](int k, double) { return reached[k]; });
+    } catch (const std::exception& e) {
+      FAIL() << "trial " << trial << ": " << e.what();
+    }
+    for (int k = 0; k < P.levels; ++k) {
+      const size_t kk = static_cast<size_t>(k);
+      ASSERT_LE(reached[k], optimum[kk] + levelTolerance<S>(optimum[kk]))
           << "trial " << trial << " level " << k << " of " << P.levels;
-      ASSERT_GE(reached[k], given_reached - levelTolerance<S>(given_reached))
+      ASSERT_GE(reached[k], given_reached[kk] - levelTolerance<S>(given_reached[kk]))
           << "trial " << trial << " level " << k << " of " << P.levels;
     }
   }
