@@ -3,9 +3,12 @@
 
 Run from anywhere: /usr/bin/python3 boards/airframes/generate_airframes.py. The geometry is computed
 here, from the few numbers that describe each vehicle (DESIGN.md section 6), so every file can be
-regenerated and reviewed. Conventions: body FRD, arm angles from +x toward +y, a rotor's thrust axis is
--z_B rotated sideways about its arm by the tilt angle (right-hand rule), KM > 0 for a counter-clockwise
-rotor (PX4), rotor thrust CT [N] at command 1.
+regenerated and reviewed. Conventions: body FRD, arm angles from +x toward +y, KM > 0 for a
+counter-clockwise rotor (PX4), rotor thrust CT [N] at command 1. Tilted rotors use the sideward
+angle of the authors' MATLAB simulator (keipour/aircraft-simulator-matlab, rotor.m): the rotor
+frame is Rz(arm + 90 deg) Rx(inward) Ry(sideward) in the body frame and the thrust points along its
+-z, i.e. -z_B turned by the sideward angle about the arm's inward direction (right-hand rule).
+docs/allocation.md derives rotor 0 of the paper hexarotor by hand.
 """
 import math
 import os
@@ -19,10 +22,17 @@ def unit(v):
     return [c / n for c in v]
 
 
-def tilted_axis(arm_deg, tilt_deg):
-    """-z_B rotated by tilt about the arm direction e = (cos psi, sin psi, 0) (Rodrigues, e . z = 0)."""
-    psi, al = math.radians(arm_deg), math.radians(tilt_deg)
-    return [-math.sin(psi) * math.sin(al), math.cos(psi) * math.sin(al), -math.cos(al)]
+def rotor_axis(arm_deg, sideward_deg, inward_deg=0.0):
+    """Thrust axis -Rz(arm + 90) Rx(inward) Ry(sideward) e_z, the authors' composition, written out.
+
+    Ry(s) e_z = (sin s, 0, cos s); Rx(i) turns that into (sin s, -sin i cos s, cos i cos s); Rz by
+    arm + 90 deg maps x to (-sin psi, cos psi, 0) (the tangent) and y to (-cos psi, -sin psi, 0)
+    (the inward arm direction)."""
+    psi, s, i = (math.radians(v) for v in (arm_deg, sideward_deg, inward_deg))
+    x, y, z = math.sin(s), -math.sin(i) * math.cos(s), math.cos(i) * math.cos(s)
+    return [-(-math.sin(psi) * x - math.cos(psi) * y),
+            -(math.cos(psi) * x - math.sin(psi) * y),
+            -z]
 
 
 def write(name, title, rotors, extra, rev_mask=0, notes=()):
@@ -63,33 +73,41 @@ def write(name, title, rotors, extra, rev_mask=0, notes=()):
     print(f"{name}: F_max {fmax:.3f} N, hover {hover:.4f}")
 
 
-def ring(n, radius, first_deg, tilts, spins, ct, km, umin, z=0.0):
+def ring(n, radius, first_deg, sideward, spins, ct, km, umin, z=0.0):
+    """n rotors on a ring, the first at first_deg; sideward angles as in the MATLAB simulator; spins
+    +1 counter-clockwise, -1 clockwise (the MATLAB simulator's RotationDirection)."""
     rotors = []
     for i in range(n):
         arm = first_deg + 360.0 * i / n
         psi = math.radians(arm)
         rotors.append(dict(p=[radius * math.cos(psi), radius * math.sin(psi), z],
-                           a=tilted_axis(arm, tilts[i]), ct=ct, km=km * spins[i], min=umin))
+                           a=rotor_axis(arm, sideward[i]), ct=ct, km=km * spins[i], min=umin))
     return rotors
 
 
-# Paper hexarotor (DESIGN.md 6): Tarot T960, kf w_max^2 = 26.365 N, w_min = 15 % w_max.
+# Paper hexarotor (DESIGN.md 6): the MATLAB simulator's tilted_hex.m, Tarot T960,
+# kf w_max^2 = 26.365 N, w_min = 15 % w_max.
 paper = ring(6, 0.4, 30.0, [-30, 30] * 3, [-1, 1] * 3, 26.365, 0.05, 0.15 ** 2)
 write("paper_hexa.params", "paper fixed-tilt hexarotor (Keipour et al., MATLAB simulator model)",
       paper, {"SIH_MASS": 7.427, "SIH_IXX": 0.16729, "SIH_IYY": 0.16729, "SIH_IZZ": 0.28793,
               "SIH_T_TAU_UP": 0.01, "SIH_T_TAU_DN": 0.01, "SIH_W_MAX": 1104.27},
-      notes=["arms 30..330 deg, 0.4 m; tilt -30/+30 deg alternately; spin CW, CCW, ...",
+      notes=["arms 30..330 deg, 0.4 m; sideward angle -30/+30 deg alternately, in the MATLAB",
+             "simulator's sense (rotor 0's axis (-0.25, 0.433, -0.866)); spin CW, CCW, ...",
              "u_min = (w_min/w_max)^2 = 0.15^2 (0.593 N)"])
 
 # PX4 fork SITL hexa_x_tilt: 2.67 kg, arm 0.243 m, 30 deg tilt, 8.54858e-6 * 1500^2 = 19.234 N.
+# Axes and spins as the fork's mixer geometry hex_x_tilt.toml and its Gazebo model: the same axes
+# as the paper hexa (front-right rotor (-0.25, 0.433, -0.866)) but PX4's hexa-X spins,
+# counter-clockwise at 30 deg. The rotors are listed here by arm angle, not in PX4's motor order.
 # Its inertia is not in the references: scaled from the paper hexa by m L^2 (assumption).
 s = 2.67 * 0.243 ** 2 / (7.427 * 0.4 ** 2)
-fork = ring(6, 0.243, 30.0, [-30, 30] * 3, [-1, 1] * 3, 8.54858e-6 * 1500.0 ** 2, 0.06, 0.0)
+fork = ring(6, 0.243, 30.0, [-30, 30] * 3, [1, -1] * 3, 8.54858e-6 * 1500.0 ** 2, 0.06, 0.0)
 write("hexa_x_tilt.params", "PX4 fully-actuated fork SITL hexa_x_tilt", fork,
       {"SIH_MASS": 2.67, "SIH_IXX": round(0.16729 * s, 5), "SIH_IYY": round(0.16729 * s, 5),
        "SIH_IZZ": round(0.28793 * s, 5), "SIH_T_TAU_UP": 0.0125, "SIH_T_TAU_DN": 0.025,
        "SIH_W_MAX": 1500.0},
-      notes=["inertia assumed: paper hexa scaled by mass * arm^2"])
+      notes=["axes as the fork's hex_x_tilt.toml (front right (-0.25, 0.433, -0.866)), spin CCW at",
+             "30 deg; inertia assumed: paper hexa scaled by mass * arm^2"])
 
 # Flat hexa-X with the paper hexa's motors and mass: underactuated (rank 4).
 flat = ring(6, 0.4, 30.0, [0] * 6, [-1, 1] * 3, 26.365, 0.05, 0.15 ** 2)
@@ -97,13 +115,17 @@ write("hexa_x.params", "flat hexa-X (paper hexa motors, no tilt; underactuated)"
       {"SIH_MASS": 7.427, "SIH_IXX": 0.16729, "SIH_IYY": 0.16729, "SIH_IZZ": 0.28793,
        "SIH_T_TAU_UP": 0.01, "SIH_T_TAU_DN": 0.01, "SIH_W_MAX": 1104.27})
 
-# Quad-X and tilted quad (MATLAB simulator architectures; generic 1.5 kg vehicle, 10 N rotors).
+# Flat quad-X and tilted quad (generic 1.5 kg vehicle, 10 N rotors). The quad-X has PX4's spins
+# (counter-clockwise at 45 deg); the tilted quad is the MATLAB simulator's tilted_quad.m: plus
+# layout (arms 0, 90, 180, 270 deg), spins CW, CCW, CW, CCW, sideward -20, 10, 20, -10 deg.
 quad_extra = {"SIH_MASS": 1.5, "SIH_IXX": 0.03, "SIH_IYY": 0.03, "SIH_IZZ": 0.05,
               "SIH_T_TAU_UP": 0.02, "SIH_T_TAU_DN": 0.02, "SIH_W_MAX": 1000.0}
 write("quad_x.params", "flat quad-X (generic 1.5 kg)",
       ring(4, 0.25, 45.0, [0] * 4, [1, -1, 1, -1], 10.0, 0.05, 0.0), quad_extra)
-write("quad_tilt.params", "tilted quad, sideward tilt -20, 10, 20, -10 deg (underactuated: 4 rotors)",
-      ring(4, 0.25, 45.0, [-20, 10, 20, -10], [1, -1, 1, -1], 10.0, 0.05, 0.0), quad_extra)
+write("quad_tilt.params", "tilted quad, MATLAB simulator's tilted_quad.m (underactuated: 4 rotors)",
+      ring(4, 0.25, 0.0, [-20, 10, 20, -10], [-1, 1, -1, 1], 10.0, 0.05, 0.0), quad_extra,
+      notes=["plus layout, arms 0..270 deg, 0.25 m; sideward -20, 10, 20, -10 deg;",
+             "spin CW, CCW, ..."])
 
 # Omnidirectional octorotor with bidirectional rotors (ODAR-like): rotors on the vertices of a cube,
 # each axis perpendicular to its arm, alternating so that forces and torques span every direction.

@@ -1,6 +1,7 @@
 // ControlAllocator: exact reproduction when feasible, priorities, bounds, flags, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "airframe_files.hpp"
@@ -102,6 +103,30 @@ TEST(ControlAllocator, LateralGivesWayFirst) {
   a.setMethod(AllocationMethod::SequentialDesaturation);
   const AllocationOutput p = a.allocate(torque, thrust);
   EXPECT_GT((p.torque_achieved - torque).cwiseAbs().maxCoeff(), 1e-3f);
+}
+
+// Yaw authority of the paper hexa at hover, by hand. Each rotor gives kappa = 0.1567 m of yaw per
+// newton (lever 0.2 m against drag 0.0433 m, test_geometry), with the sign alternating. Zero roll,
+// pitch and lateral force leave the even rotors one thrust T_e and the odd ones T_o; hover needs
+// 3 (T_e + T_o) cos 30 = 72.83 N, i.e. T_e + T_o = 28.03 N. The most yaw, 3 kappa (T_e - T_o), is at
+// T_e = 26.365 N (full), T_o = 1.668 N: 74.09 N * 0.1567 m = 11.61 N m (18.03 N m with the opposite
+// tilt sense, whose kappa is 0.2433 m). Thrust z ranked above yaw, so the scale falls on yaw.
+TEST(ControlAllocator, PaperHexaYawAuthorityAtHoverByHand) {
+  ControlAllocator a = makeAllocator("paper_hexa.params");
+  a.setPriority(AllocationPriority::RollPitchThrustYawLateral);
+  const float weight = 7.427f * kGravity;
+  const float hover = weight / a.effectiveness().maxThrust();
+  const float kappa = 0.2f - 0.05f * std::cos(deg2rad(30.f));
+  const float t_odd = weight / (3.f * std::cos(deg2rad(30.f))) - 26.365f;
+  const float expected = 3.f * kappa * (26.365f - t_odd);
+  EXPECT_NEAR(expected, 11.61f, 0.01f);
+  for (float sign : {1.f, -1.f}) {
+    const AllocationOutput o = a.allocate(Vec3(0.f, 0.f, sign), Vec3(0.f, 0.f, -hover));
+    EXPECT_NEAR(o.torque_achieved.z() * a.effectiveness().torqueScale(), sign * expected, 1e-3f * expected);
+    EXPECT_NEAR(o.thrust_achieved.z(), -hover, 1e-5f);
+    EXPECT_LT(o.torque_achieved.head<2>().cwiseAbs().maxCoeff(), 1e-5f);
+    EXPECT_LT(o.thrust_achieved.head<2>().cwiseAbs().maxCoeff(), 1e-5f);
+  }
 }
 
 // Full thrust demanded with a roll torque: thrust z gives way before roll and yaw.

@@ -36,6 +36,13 @@ TEST(AttainableThrust, PaperHexaMatchesDesignNumbers) {
               static_cast<double>(kWeightN), static_cast<double>(lo), static_cast<double>(hi),
               static_cast<double>(rad2deg(lo_dir)));
   EXPECT_NEAR(lo, 18.52f, 0.01f * 18.52f);
+  // With the authors' sideward sense the worst directions are 0, 120 and 240 deg (docs/allocation.md:
+  // the opposite sense gives the same cross-section turned by 180 deg, worst at 60, 180, 300 deg).
+  for (float worst : {0.f, 120.f, 240.f}) {
+    EXPECT_NEAR(attainableLateralThrust(eff, deg2rad(worst), normal) * fmax, lo, 1e-3f * lo) << worst;
+    EXPECT_GT(attainableLateralThrust(eff, deg2rad(worst + 60.f), normal) * fmax, 1.05f * lo)
+        << worst + 60.f;
+  }
   // DESIGN.md's "best" 21.39 N is the value along the arms (30 deg from a worst direction). The
   // exact cross-section is a polygon whose long edges face the worst directions, so the radial limit
   // along an edge is h / cos(angle from its normal) and peaks at the vertices, 34 deg from it.

@@ -21,17 +21,70 @@ AirframeGeometry twoRotors() {
 
 }  // namespace
 
+// Rotor 0 of the paper hexarotor as the authors' MATLAB model builds it (docs/allocation.md): arm
+// psi = 30 deg, sideward angle s = -30 deg turning -z_B about the inward arm direction, so the axis
+// is (sin psi sin s, -cos psi sin s, -cos s) = (-0.25, 0.4330, -0.8660). Its yaw moment per newton
+// of thrust is the lever's (p x a)_z = -L sin s = 0.2 m plus the drag's -KM a_z = -0.05 * 0.8660
+// (CW, KM = -0.05): 0.1567 m, the two opposing (0.2433 m, adding, with the opposite sense).
+TEST(Effectiveness, PaperHexaRotor0FollowsTheAuthorsModel) {
+  const AirframeGeometry g = test::loadGeometry("paper_hexa.params");
+  const Vec3 a = g.rotors[0].axis.normalized();
+  EXPECT_NEAR(a.x(), -0.25f, 1e-5f);
+  EXPECT_NEAR(a.y(), 0.4330127f, 1e-5f);
+  EXPECT_NEAR(a.z(), -0.8660254f, 1e-5f);
+  EXPECT_NEAR(g.rotors[0].position.x(), 0.4f * std::cos(deg2rad(30.f)), 1e-5f);
+  EXPECT_NEAR(g.rotors[0].position.y(), 0.2f, 1e-5f);
+  EXPECT_FLOAT_EQ(g.rotors[0].km, -0.05f);
+  const Effectiveness eff = test::loadEffectiveness("paper_hexa.params");
+  const auto& P = eff.physicalMatrix();
+  EXPECT_NEAR(P(2, 0) / 26.365f, 0.2f - 0.05f * 0.8660254f, 1e-5f);  // 0.1567 m
+  // Every rotor has the same yaw moment per newton, with alternating sign.
+  for (int i = 0; i < 6; ++i) {
+    const float expected = (i % 2 == 0 ? 1.f : -1.f) * 0.15669873f;
+    EXPECT_NEAR(P(2, i) / 26.365f, expected, 1e-5f) << i;
+  }
+}
+
+// The other tilted airframes of generate_airframes.py, against their own sources.
+// hexa_x_tilt, as the PX4 fork's mixer geometry (hex_x_tilt.toml) and Gazebo model give it: front
+// right (30 deg) (-0.25, 0.433, -0.866) counter-clockwise, right (90 deg) (0.5, 0, -0.866)
+// clockwise. Yaw per newton at 30 deg: lever 0.243 * 0.5 = 0.1215 m plus drag 0.06 * 0.866, adding.
+// quad_tilt, as the MATLAB simulator's tilted_quad.m: plus layout, rotor 0 on +x with sideward -20
+// deg, (0, sin 20, -cos 20), clockwise; rotor 1 on +y with +10 deg, (sin 10, 0, -cos 10).
+TEST(Effectiveness, TiltedAirframesFollowTheirSources) {
+  const AirframeGeometry fork = test::loadGeometry("hexa_x_tilt.params");
+  EXPECT_LT((fork.rotors[0].axis.normalized() - Vec3(-0.25f, 0.4330127f, -0.8660254f)).norm(), 1e-5f);
+  EXPECT_GT(fork.rotors[0].km, 0.f);
+  EXPECT_LT((fork.rotors[1].axis.normalized() - Vec3(0.5f, 0.f, -0.8660254f)).norm(), 1e-5f);
+  EXPECT_LT(fork.rotors[1].km, 0.f);
+  const Effectiveness fork_eff = test::loadEffectiveness("hexa_x_tilt.params");
+  EXPECT_NEAR(fork_eff.physicalMatrix()(2, 0) / fork.rotors[0].ct, 0.1215f + 0.06f * 0.8660254f,
+              1e-5f);
+  const AirframeGeometry quad = test::loadGeometry("quad_tilt.params");
+  EXPECT_LT((quad.rotors[0].position - Vec3(0.25f, 0.f, 0.f)).norm(), 1e-6f);
+  EXPECT_LT((quad.rotors[0].axis.normalized() -
+             Vec3(0.f, std::sin(deg2rad(20.f)), -std::cos(deg2rad(20.f))))
+                .norm(),
+            1e-5f);
+  EXPECT_LT(quad.rotors[0].km, 0.f);
+  EXPECT_LT((quad.rotors[1].axis.normalized() -
+             Vec3(std::sin(deg2rad(10.f)), 0.f, -std::cos(deg2rad(10.f))))
+                .norm(),
+            1e-5f);
+}
+
 TEST(Effectiveness, PaperHexaColumnByHand) {
   const Effectiveness eff = test::loadEffectiveness("paper_hexa.params");
   ASSERT_EQ(eff.rotorCount(), 6);
-  // Rotor 1: arm at 90 deg, p = (0, 0.4, 0); axis -z tilted +30 deg about the arm: (-0.5, 0, -0.866);
-  // CCW so KM = +0.05. Force 26.365 a = (-13.1825, 0, -22.8328). Torque 26.365 (p x a) - 26.365 *
-  // 0.05 a with p x a = (-0.34641, 0, 0.2): (-9.1331 + 0.6591, 0, 5.2730 + 1.1416).
+  // Rotor 1: arm at 90 deg, p = (0, 0.4, 0); sideward +30 deg about the inward arm direction
+  // (0, -1, 0): axis (0.5, 0, -0.866); CCW so KM = +0.05. Force 26.365 a = (13.1825, 0, -22.8328).
+  // Torque 26.365 (p x a) - 26.365 * 0.05 a with p x a = (-0.34641, 0, -0.2):
+  // (-9.1331 - 0.6591, 0, -5.2730 + 1.1416).
   const auto& P = eff.physicalMatrix();
-  EXPECT_NEAR(P(0, 1), -8.4740f, 1e-3f);
+  EXPECT_NEAR(P(0, 1), -9.7922f, 1e-3f);
   EXPECT_NEAR(P(1, 1), 0.f, 1e-4f);
-  EXPECT_NEAR(P(2, 1), 6.4146f, 1e-3f);
-  EXPECT_NEAR(P(3, 1), -13.1825f, 1e-3f);
+  EXPECT_NEAR(P(2, 1), -4.1314f, 1e-3f);
+  EXPECT_NEAR(P(3, 1), 13.1825f, 1e-3f);
   EXPECT_NEAR(P(4, 1), 0.f, 1e-4f);
   EXPECT_NEAR(P(5, 1), -22.8328f, 1e-3f);
   EXPECT_NEAR(eff.maxThrust(), 6.f * 26.365f * std::cos(deg2rad(30.f)), 1e-2f);

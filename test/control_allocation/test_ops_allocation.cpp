@@ -54,11 +54,17 @@ TEST(OpsAllocation, AllocateHoverAndLateral) {
     EXPECT_NEAR(sat["moment_Nm"][static_cast<size_t>(i)].get<double>(), 0.0, 1e-3);
   }
 
-  const json lim = fullact::eval::evalAllocationOp({{"op", "lateral_limit"},
-                                                    {"airframe", kHexa},
-                                                    {"normal_force_N", 72.83},
-                                                    {"direction", 3.14159265358979}});
-  EXPECT_NEAR(lim["lateral_max_N"].get<double>(), 18.52, 0.01 * 18.52);
+  // At hover weight the worst directions are 0, 120 and 240 deg (18.52 N); the opposite ones, 180
+  // deg among them, face the cross-section's short edges (20.13 N) (docs/allocation.md).
+  auto lateralMax = [](double direction) {
+    return fullact::eval::evalAllocationOp({{"op", "lateral_limit"},
+                                            {"airframe", kHexa},
+                                            {"normal_force_N", 72.83},
+                                            {"direction", direction}})["lateral_max_N"]
+        .get<double>();
+  };
+  EXPECT_NEAR(lateralMax(0.0), 18.52, 0.01 * 18.52);
+  EXPECT_NEAR(lateralMax(3.14159265358979), 20.13, 0.01 * 20.13);
 }
 
 TEST(OpsAllocation, BadLinesNameTheProblem) {

@@ -88,10 +88,12 @@ VehicleDesc paperHexarotor() {
   constexpr double w_max = 1104.27;
   for (int i = 0; i < 6; ++i) {
     const double arm = (30.0 + 60.0 * i) * kPi / 180.0;
-    const double sign = (i % 2 == 0) ? -1.0 : 1.0;  // tilt -30, +30, ...; spin CW, CCW, ...
+    const double sign = (i % 2 == 0) ? -1.0 : 1.0;  // sideward -30, +30, ...; spin CW, CCW, ...
     RotorDesc r;
     r.position = 0.4 * Vec3(std::cos(arm), std::sin(arm), 0.0);
-    r.axis = tiltedArmAxis(arm, sign * 30.0 * kPi / 180.0);
+    // The authors' MATLAB model turns the axis by the sideward angle about the arm's inward
+    // direction, i.e. by minus that angle about the outward one (docs/allocation.md).
+    r.axis = tiltedArmAxis(arm, -sign * 30.0 * kPi / 180.0);
     r.kf = kf;
     r.km = sign * 0.05;
     r.w_max = w_max;

@@ -219,7 +219,7 @@ TEST(ThrustMethods, Method1KeepsAltitudeMethod2KeepsDirection) {
   std::printf("altitude rms error on the first leg: rotate %.3f m (pinv+clip %.3f m), method1 %.3f m, "
               "method2 %.3f m\n", e_rot, e_pinv, e_m1, e_m2);
   // Our allocation already protects body-z thrust, so rotate-only is close; Method 1 is still better,
-  // and clearly so against clipping, which also never reaches the second waypoint.
+  // and clearly so against clipping.
   EXPECT_LT(e_m1, e_rot);
   EXPECT_LT(e_m1, 0.9 * e_pinv);
   EXPECT_LT(m1.result.summary.saturationFraction(), 0.5 * rotate.result.summary.saturationFraction());
@@ -256,7 +256,18 @@ TEST(ThrustMethods, Method1KeepsAltitudeMethod2KeepsDirection) {
               d_rot, d_m1, d_m2);
   EXPECT_LT(d_m2, 0.5 * d_m1);
   EXPECT_LT(d_m2, 0.5 * d_rot);
-  EXPECT_FALSE(rotate_pinv.result.summary.waypointReachedS()[1].has_value());
+  // Clipping keeps lateral thrust by giving up vertical thrust where the lateral limit is low. The
+  // first leg heads 26.6 deg (yaw 0), near the worst direction 0 deg (20.7 N at hover; clipping then
+  // loses 3.6-4.6 N of vertical thrust), the return leg 206.6 deg, near a vertex (22.2 N, none lost).
+  // So clipping climbs late on the first leg (its altitude error above) and reaches the first
+  // waypoint last of all, later than Method 1 by more than Method 1's whole first leg.
+  const auto& clip_reached = rotate_pinv.result.summary.waypointReachedS();
+  ASSERT_TRUE(clip_reached[0].has_value());
+  for (const Flight* f : {&rotate, &m1, &m2}) {
+    ASSERT_TRUE(f->result.summary.waypointReachedS()[0].has_value());
+    EXPECT_GT(*clip_reached[0], *f->result.summary.waypointReachedS()[0]);
+  }
+  EXPECT_GT(*clip_reached[0], 2.0 * *m1.result.summary.waypointReachedS()[0]);
   expectAllReached(m1.result.summary);
   expectAllReached(m2.result.summary);
   for (const Flight* f : {&m1, &m2}) {

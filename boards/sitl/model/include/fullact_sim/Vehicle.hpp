@@ -47,8 +47,9 @@ struct VehicleDesc {
 // "" when the description can be simulated, else what is wrong (first problem found).
 std::string checkVehicle(const VehicleDesc& vehicle);
 
-// The paper's hexarotor (DESIGN.md 6): arms at 30 + 60 i deg, 0.4 m, rotor axes tilted sideways about
-// the arm by -30/+30 deg alternately, spin CW/CCW alternately, kf = 2.1621e-5, km = 0.05,
+// The paper's hexarotor as the authors' MATLAB simulator models it: arms at 30 + 60 i deg, 0.4 m,
+// sideward angle -30/+30 deg alternately (about the arm's inward direction: rotor 0's axis is
+// (-0.25, 0.433, -0.866)), spin CW/CCW alternately, kf = 2.1621e-5, km = 0.05,
 // w_max = 1104.27 rad/s, w_min = 15 % of it, motor time constant 0.01 s; rod tip at (0.6, 0, 0) m.
 VehicleDesc paperHexarotor();
 
