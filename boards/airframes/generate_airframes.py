@@ -85,7 +85,7 @@ def ring(n, radius, first_deg, sideward, spins, ct, km, umin, z=0.0):
     return rotors
 
 
-# Paper hexarotor (DESIGN.md 6): the MATLAB simulator's tilted_hex.m, Tarot T960,
+# Paper hexarotor: the MATLAB simulator's tilted_hex.m (the reference vehicle), Tarot T960,
 # kf w_max^2 = 26.365 N, w_min = 15 % w_max.
 paper = ring(6, 0.4, 30.0, [-30, 30] * 3, [-1, 1] * 3, 26.365, 0.05, 0.15 ** 2)
 write("paper_hexa.params", "paper fixed-tilt hexarotor (Keipour et al., MATLAB simulator model)",
