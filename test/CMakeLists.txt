@@ -1,16 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# fullact_add_test(<name> SOURCES ... [MODULES ...] [LIBS ...] [LABELS ...]): one gtest executable,
-# its tests registered with ctest individually so failures name the case. A module's test links only
-# that module (MODULES), so it also proves the module builds with its declared dependencies; without
-# MODULES it links the whole library.
+# fullact_add_test(<name> SOURCES ... [MODULES ...] [LIBRARY <target>] [LIBS ...] [LABELS ...]): one
+# gtest executable, its tests registered with ctest individually so failures name the case. A
+# module's test links only that module (MODULES), so it also proves the module builds with its
+# declared dependencies; without MODULES it links the whole library, or LIBRARY instead (a test-only
+# build of it).
 function(fullact_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;MODULES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "LIBRARY" "SOURCES;MODULES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set(modules fullact::fullact)
   if(T_MODULES)
     list(TRANSFORM T_MODULES PREPEND "fullact::" OUTPUT_VARIABLE modules)
+  elseif(T_LIBRARY)
+    set(modules ${T_LIBRARY})
   endif()
   target_link_libraries(${name} PRIVATE ${modules} GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
