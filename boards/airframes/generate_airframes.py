@@ -2,7 +2,7 @@
 """Writes the airframe parameter files of boards/airframes (QGroundControl .params text format).
 
 Run from anywhere: /usr/bin/python3 boards/airframes/generate_airframes.py. The geometry is computed
-here, from the few numbers that describe each vehicle (DESIGN.md section 6), so every file can be
+here, from the few numbers that describe each vehicle (docs/design.md, "Reference vehicles"), so every file can be
 regenerated and reviewed. Conventions: body FRD, arm angles from +x toward +y, KM > 0 for a
 counter-clockwise rotor (PX4), rotor thrust CT [N] at command 1. Tilted rotors use the sideward
 angle of the authors' MATLAB simulator (keipour/aircraft-simulator-matlab, rotor.m): the rotor

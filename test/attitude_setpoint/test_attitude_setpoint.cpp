@@ -43,7 +43,7 @@ LateralThrustLimit constantLimit(float v) {
 
 }  // namespace
 
-// ---- hand-computed cases (DESIGN.md section 3) ------------------------------------------------
+// ---- hand-computed cases (docs/design.md, "Reference figures") ------------------------------------------------
 
 TEST(AttitudeSetpointWorked, FullAndMinimumTiltOneOneAcceleration) {
   // Desired acceleration (1, 1, 0) m/s^2: thrust proportional to (1, 1, -g), lateral limit 0.5 m/s^2.

@@ -1,4 +1,4 @@
-// Attainable thrust at zero torque (exact LP) against DESIGN.md section 6 and against the allocator.
+// Attainable thrust at zero torque (exact LP) against docs/design.md's reference figures and against the allocator.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -43,7 +43,7 @@ TEST(AttainableThrust, PaperHexaMatchesDesignNumbers) {
     EXPECT_GT(attainableLateralThrust(eff, deg2rad(worst + 60.f), normal) * fmax, 1.05f * lo)
         << worst + 60.f;
   }
-  // DESIGN.md's "best" 21.39 N is the value along the arms (30 deg from a worst direction). The
+  // The reference figure 21.39 N is the value along the arms (30 deg from a worst direction). The
   // exact cross-section is a polygon whose long edges face the worst directions, so the radial limit
   // along an edge is h / cos(angle from its normal) and peaks at the vertices, 34 deg from it.
   for (float arm : {30.f, 90.f, 150.f, 210.f, 270.f, 330.f}) {

@@ -470,7 +470,7 @@ TEST(FlightController, LateralLimitFromParameter) {
   ASSERT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, -1.f).ok);
   s.fc.update(1000, s.body.state());
   EXPECT_TRUE(s.fc.lateralLimit().isTable());
-  // Paper hexarotor: 0.254-0.294 of the weight at hover (DESIGN.md 6) = 0.135-0.156 normalized.
+  // Paper hexarotor: 0.254-0.294 of the weight at hover (docs/design.md, "Reference figures") = 0.135-0.156 normalized.
   const float at_hover = s.fc.lateralLimit().minOverDirections(0.5316f);
   EXPECT_GT(at_hover, 0.12f);
   EXPECT_LT(at_hover, 0.17f);

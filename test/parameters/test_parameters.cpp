@@ -62,7 +62,7 @@ TEST(ParameterTable, EnumValuesCoverTheRange) {
 }
 
 TEST(ParameterTable, Px4Defaults) {
-  // DESIGN.md section 7.
+  // PX4's defaults (docs/design.md, "Reference vehicles").
   ParameterStore p;
   EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_XY_P), 0.95f);
   EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_Z_VEL_P_ACC), 4.0f);

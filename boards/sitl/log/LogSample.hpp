@@ -1,6 +1,6 @@
 // One log tick of a SITL flight: what the runner hands to FlightLog (CSV + ULog) and Summary.
 // Units SI, frames as the project: NED inertial, FRD body, Hamilton quaternions body -> NED (w, x,
-// y, z), thrust and torque normalized (DESIGN.md section 2). Angles in radians.
+// y, z), thrust and torque normalized (docs/design.md, "Conventions"). Angles in radians.
 #pragma once
 
 #include <array>

@@ -19,7 +19,7 @@ json run(const std::string& line) { return json::parse(evalLine(line)); }
 }  // namespace
 
 TEST(FullactEval, WorkedMinimumTiltNumbers) {
-  // DESIGN.md section 3: acceleration (1, 1, 0) with a 0.5 m/s^2 lateral limit, in acceleration units.
+  // docs/design.md, "Reference figures": acceleration (1, 1, 0) with a 0.5 m/s^2 lateral limit, in acceleration units.
   const json out = run(R"({"mode":"min_tilt","thrust":[1,1,-9.80665],"lat_max":0.5,"proj":"setpoint"})");
   ASSERT_FALSE(out.contains("error")) << out.dump();
   EXPECT_NEAR(fullact::rad2deg(out["tilt"].get<float>()), 5.313f, 2e-3f);

@@ -1,5 +1,5 @@
 // Description of the simulated vehicle: rigid body and rotors, in double precision (host code).
-// Conventions as the flight library (DESIGN.md 2): body FRD, positions from the centre of mass.
+// Conventions as the flight library (docs/design.md, "Conventions"): body FRD, positions from the centre of mass.
 #pragma once
 
 #include <Eigen/Core>
