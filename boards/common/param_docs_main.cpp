@@ -1,5 +1,5 @@
-// Writes the parameter reference (docs/parameters.md) from the parameter table: to the file given as
-// the only argument, or to stdout.
+// Writes the parameter reference (docs/parameters.md) from the parameter table: to the file given
+// as the only argument, or to stdout.
 #include <cstdio>
 #include <fstream>
 #include <iostream>

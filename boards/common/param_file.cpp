@@ -104,8 +104,9 @@ std::string enumText(const char* e) {
     if (!o.empty()) {
       o += "<br>";
     }
-    o += (colon == std::string::npos) ? item
-                                      : "`" + item.substr(0, colon) + "`: " + item.substr(colon + 1);
+    o += (colon == std::string::npos)
+             ? item
+             : "`" + item.substr(0, colon) + "`: " + item.substr(colon + 1);
     start = end + 1;
   }
   return o;
@@ -120,7 +121,8 @@ std::string renderParameterDocs() {
   }
   std::ostringstream o;
   o << "# Parameter reference\n\n"
-    << "<!-- Generated from include/fullact/parameters/defs/*.def by fullact_param_docs; do not edit.\n"
+    << "<!-- Generated from include/fullact/parameters/defs/*.def by fullact_param_docs; do not "
+       "edit.\n"
     << "     Regenerate: build/<dir>/boards/common/fullact_param_docs docs/parameters.md -->\n\n"
     << "Every FullAct parameter, with PX4's names where PX4 has the parameter. Normalized thrust "
     << "(`norm`): 1 = the maximum collective thrust, the same unit on every axis. Angles are in "

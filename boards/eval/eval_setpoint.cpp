@@ -104,9 +104,9 @@ json array(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 }  // namespace
 
 bool evalSetpoint(const json& req, json& out, std::string& why) {
-  static const std::set<std::string> known = {"mode", "thrust", "yaw", "q", "lat_max",
-                                              "tilt_angle", "tilt_dir", "roll", "pitch",
-                                              "thr_mode", "hover", "proj"};
+  static const std::set<std::string> known = {"mode",    "thrust",     "yaw",      "q",
+                                              "lat_max", "tilt_angle", "tilt_dir", "roll",
+                                              "pitch",   "thr_mode",   "hover",    "proj"};
   if (!req.is_object()) {
     why = "each line must be a JSON object";
     return false;

@@ -188,8 +188,8 @@ bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out, std::stri
     if (!number(line, "normal_force_N", normal, why) || !number(line, "direction", dir, why)) {
       return false;
     }
-    const float v = attainableLateralThrust(eff, static_cast<float>(dir),
-                                            static_cast<float>(normal) / fmax);
+    const float v =
+        attainableLateralThrust(eff, static_cast<float>(dir), static_cast<float>(normal) / fmax);
     out = {{"lateral_max_N", static_cast<double>(v * fmax)}};
     return true;
   }

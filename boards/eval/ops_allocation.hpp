@@ -1,7 +1,8 @@
 // fullact_eval operations on the control allocation (docs/allocation.md, "fullact_eval"):
 //   {"op": "allocate", "airframe": "<file>", "force_N": [x,y,z], "moment_Nm": [x,y,z],
 //    "method": "prioritized" | "pinv_clip" | "sequential_desaturation"}        (method optional)
-//     -> {"u": [...], "force_N": [...], "moment_Nm": [...], "saturated": b}     (achieved, body FRD)
+//     -> {"u": [...], "force_N": [...], "moment_Nm": [...], "saturated": b}     (achieved, body
+//     FRD)
 //   {"op": "lateral_limit", "airframe": "<file>", "normal_force_N": f, "direction": rad}
 //     -> {"lateral_max_N": v}
 #pragma once

@@ -4,7 +4,8 @@ namespace fullact {
 
 Result AttitudeControlParams::validate() const {
   if (!gain.allFinite() || (gain.array() < 0.f).any()) {
-    return Result::failure("MC_ROLL_P, MC_PITCH_P, MC_YAW_P: attitude gains must be finite and >= 0");
+    return Result::failure(
+        "MC_ROLL_P, MC_PITCH_P, MC_YAW_P: attitude gains must be finite and >= 0");
   }
   if (!(yaw_weight >= 0.f) || !(yaw_weight <= 1.f)) {
     return Result::failure("MC_YAW_WEIGHT: yaw weight must be in [0, 1]");
@@ -61,7 +62,8 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   const Quat q(q_in.coeffs() / qn);
   Quat qd = attitude_setpoint_q_;
 
-  // Reduced attitude: the smallest rotation that brings the current thrust axis onto the desired one.
+  // Reduced attitude: the smallest rotation that brings the current thrust axis onto the desired
+  // one.
   const Vec3 e_z = q * Vec3::UnitZ();
   const Vec3 e_z_d = qd * Vec3::UnitZ();
   Quat qd_red;
@@ -80,7 +82,8 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   }
   const float w = clampf(q_mix.w(), -1.f, 1.f);
   const float z = clampf(q_mix.z(), -1.f, 1.f);
-  qd = qd_red * Quat(std::cos(params_.yaw_weight * std::acos(w)), 0.f, 0.f, std::sin(params_.yaw_weight * std::asin(z)));
+  qd = qd_red * Quat(std::cos(params_.yaw_weight * std::acos(w)), 0.f, 0.f,
+                     std::sin(params_.yaw_weight * std::asin(z)));
 
   // Error quaternion in the body frame, shortest way round.
   Quat qe = q.inverse() * qd;

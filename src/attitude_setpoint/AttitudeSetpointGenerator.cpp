@@ -78,8 +78,8 @@ AttitudeSetpointGenerator::Precomputed AttitudeSetpointGenerator::precompute(
   Precomputed pre;
   pre.fixed_tilt_z = tiltedBodyZ(std::sin(p.tilt_angle), std::cos(p.tilt_angle),
                                  std::cos(p.tilt_direction), std::sin(p.tilt_direction));
-  pre.roll_pitch = Quat(Eigen::AngleAxisf(p.pitch, Vec3::UnitY()) *
-                        Eigen::AngleAxisf(p.roll, Vec3::UnitX()));
+  pre.roll_pitch =
+      Quat(Eigen::AngleAxisf(p.pitch, Vec3::UnitY()) * Eigen::AngleAxisf(p.roll, Vec3::UnitX()));
   return pre;
 }
 
@@ -106,8 +106,8 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Pr
       }
       const float f_norm = thr.norm();
       const float f_hor = std::hypot(thr.x(), thr.y());
-      // F_lmax in the direction of the horizontal demand. For small tilt that direction, seen in the
-      // body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu) =
+      // F_lmax in the direction of the horizontal demand. For small tilt that direction, seen in
+      // the body, is the horizontal direction minus yaw, and the normal thrust is |F| cos(mu) =
       // sqrt(|F|^2 - F_lmax^2). One fixed-point pass settles a table limit well enough (it changes
       // slowly with normal thrust, and the Thrust Setpoint Generator bounds exactly afterwards).
       float l_max = 0.f;
@@ -123,39 +123,31 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Pr
         q = quatFromYaw(in.yaw);
         break;
       }
-      // lambda = chi - mu (paper eq. min-tilt), with chi measured from the upward vertical so that a
-      // downward demand still gets the right angle. Its sine and cosine follow from those of chi and
-      // mu by the angle-difference identities: no trigonometric call.
+      // lambda = chi - mu (paper eq. min-tilt), with chi measured from the upward vertical so that
+      // a downward demand still gets the right angle. Its sine and cosine follow from those of chi
+      // and mu by the angle-difference identities: no trigonometric call.
       const float sin_chi = f_hor / f_norm;
       const float cos_chi = -thr.z() / f_norm;
       const float sin_mu = l_max / f_norm;  // < 1: l_max < f_hor <= f_norm
       const float cos_mu = std::sqrt(1.f - sin_mu * sin_mu);
-      q = attitudeFromBodyZ(tiltedBodyZ(sin_chi * cos_mu - cos_chi * sin_mu,
-                                        cos_chi * cos_mu + sin_chi * sin_mu, thr.x() / f_hor,
-                                        thr.y() / f_hor),
-                            in.yaw);
+      q = attitudeFromBodyZ(
+          tiltedBodyZ(sin_chi * cos_mu - cos_chi * sin_mu, cos_chi * cos_mu + sin_chi * sin_mu,
+                      thr.x() / f_hor, thr.y() / f_hor),
+          in.yaw);
       break;
     }
 
-    case AttitudeStrategy::ZeroTilt:
-      q = quatFromYaw(in.yaw);
-      break;
+    case AttitudeStrategy::ZeroTilt: q = quatFromYaw(in.yaw); break;
 
-    case AttitudeStrategy::FixedTilt:
-      q = attitudeFromBodyZ(pre.fixed_tilt_z, in.yaw);
-      break;
+    case AttitudeStrategy::FixedTilt: q = attitudeFromBodyZ(pre.fixed_tilt_z, in.yaw); break;
 
     case AttitudeStrategy::FixedAttitude:
       q = quatFromYaw(in.yaw) * pre.roll_pitch;  // Rz(psi) Ry(theta) Rx(phi)
       break;
 
-    case AttitudeStrategy::FullPose:
-      q = in.q_pose.normalized();
-      break;
+    case AttitudeStrategy::FullPose: q = in.q_pose.normalized(); break;
 
-    default:
-      q = quatFromYaw(in.yaw);
-      break;
+    default: q = quatFromYaw(in.yaw); break;
   }
   if (flags != nullptr) {
     *flags = static_cast<uint16_t>(*flags | f);
@@ -210,8 +202,8 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
   }
   out.strategy = p.strategy;
 
-  const bool valid = isFinite(in.thrust_ned) && std::isfinite(in.yaw) &&
-                     isUnitQuat(in.q_current) && std::isfinite(in.dt) && in.dt >= 0.f &&
+  const bool valid = isFinite(in.thrust_ned) && std::isfinite(in.yaw) && isUnitQuat(in.q_current) &&
+                     std::isfinite(in.dt) && in.dt >= 0.f &&
                      (p.strategy != AttitudeStrategy::FullPose || isUnitQuat(in.q_pose));
   if (!valid) {
     out.flags |= kAttInputInvalid;

@@ -88,11 +88,10 @@ Result geometryFromParameters(ParameterLookup get, void* ctx, AirframeGeometry& 
       float* dst;
       bool required;
     };
-    const Field fields[] = {{"PX", &r.position.x(), true}, {"PY", &r.position.y(), true},
-                            {"PZ", &r.position.z(), true}, {"AX", &r.axis.x(), true},
-                            {"AY", &r.axis.y(), true},     {"AZ", &r.axis.z(), true},
-                            {"CT", &r.ct, true},           {"KM", &r.km, true},
-                            {"MIN", &r.u_min, false}};
+    const Field fields[] = {
+        {"PX", &r.position.x(), true}, {"PY", &r.position.y(), true}, {"PZ", &r.position.z(), true},
+        {"AX", &r.axis.x(), true},     {"AY", &r.axis.y(), true},     {"AZ", &r.axis.z(), true},
+        {"CT", &r.ct, true},           {"KM", &r.km, true},           {"MIN", &r.u_min, false}};
     for (const Field& f : fields) {
       rotorParamName(name, i, f.suffix);
       if (!get(ctx, name, f.dst) && f.required) {

@@ -40,8 +40,8 @@ double solveZeroTorque(const Effectiveness& eff, const Eigen::Vector3d& maximize
   for (int j = 0; j < n; ++j) {
     w += B.col(j) * lp.x(j);
   }
-  residual = w.head<3>().cwiseAbs().sum() + std::fabs(perp.dot(w.tail<3>())) +
-             std::fabs(-w(5) - normal);
+  residual =
+      w.head<3>().cwiseAbs().sum() + std::fabs(perp.dot(w.tail<3>())) + std::fabs(-w(5) - normal);
   objective = maximize.dot(w.tail<3>());
   return residual < 1e-9 ? objective : std::nan("");
 }
@@ -54,9 +54,8 @@ float attainableLateralThrust(const Effectiveness& eff, float direction, float n
   }
   const double c = std::cos(static_cast<double>(direction));
   const double s = std::sin(static_cast<double>(direction));
-  const double v =
-      solveZeroTorque(eff, Eigen::Vector3d(c, s, 0.0), Eigen::Vector3d(-s, c, 0.0),
-                      static_cast<double>(normal));
+  const double v = solveZeroTorque(eff, Eigen::Vector3d(c, s, 0.0), Eigen::Vector3d(-s, c, 0.0),
+                                   static_cast<double>(normal));
   return (std::isfinite(v) && v > 0.0) ? static_cast<float>(v) : 0.f;
 }
 

@@ -31,13 +31,13 @@ void ControlAllocator::setPriority(AllocationPriority priority) {
   configureLp();
 }
 
-// The prioritised problem as one lexicographic LP. Structural variables: u (n commands in their box)
-// and sigma_k (n + k) in [0, |d_k|], the achieved length of level k along its demand d_k (scale
-// s_k = sigma_k / |d_k|). Level k's rows are written in an orthonormal frame whose first axis is
-// d_k / |d_k| (a Householder reflection of the level's rows): "along" row  a^T B_k u = sigma_k, and
-// "across" rows  c^T B_k u = 0. The scale variable then has a single unit entry and every row has
-// O(1) coefficients, whatever the ratio of the demand's components (a row such as B_pitch u =
-// s d_pitch with a tiny d_pitch would force tiny pivots, which float cannot afford).
+// The prioritised problem as one lexicographic LP. Structural variables: u (n commands in their
+// box) and sigma_k (n + k) in [0, |d_k|], the achieved length of level k along its demand d_k
+// (scale s_k = sigma_k / |d_k|). Level k's rows are written in an orthonormal frame whose first
+// axis is d_k / |d_k| (a Householder reflection of the level's rows): "along" row  a^T B_k u =
+// sigma_k, and "across" rows  c^T B_k u = 0. The scale variable then has a single unit entry and
+// every row has O(1) coefficients, whatever the ratio of the demand's components (a row such as
+// B_pitch u = s d_pitch with a tiny d_pitch would force tiny pivots, which float cannot afford).
 // Objectives, in order, for each level k:
 //   2k     minimize the L1 elastic error of level k's (rotated) rows: 0 whenever the segment
 //          {s d_k, s in [0, 1]} meets what is still attainable, which keeps the direction of the
@@ -64,9 +64,9 @@ void ControlAllocator::configureLp() {
 
 const char* toString(AllocationStatus s) {
   static constexpr const char* kNames[] = {"ok", "iteration_limit", "solver_failed"};
-  static_assert(sizeof(kNames) / sizeof(kNames[0]) ==
-                    static_cast<int>(AllocationStatus::SolverFailed) + 1,
-                "one name per status");
+  static_assert(
+      sizeof(kNames) / sizeof(kNames[0]) == static_cast<int>(AllocationStatus::SolverFailed) + 1,
+      "one name per status");
   return enumName(kNames, static_cast<int>(s));
 }
 
@@ -102,9 +102,7 @@ Result ControlAllocator::setParams(const ControlAllocatorParams& params) {
   return Result::success();
 }
 
-int ControlAllocator::levelOf(int axis) const {
-  return kLevels[static_cast<int>(priority_)][axis];
-}
+int ControlAllocator::levelOf(int axis) const { return kLevels[static_cast<int>(priority_)][axis]; }
 int ControlAllocator::levelCount() const { return kLevelCount[static_cast<int>(priority_)]; }
 
 bool ControlAllocator::inBounds(const Rotors& u, float tol) const {
@@ -178,7 +176,7 @@ ControlAllocator::Rotors ControlAllocator::allocateSequentialDesaturation(const 
 }
 
 ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, int& iterations,
-                                                              AllocationStatus& status) {
+                                                               AllocationStatus& status) {
   const int n = eff_.rotorCount();
   const auto& B = eff_.matrix();
   const auto& P = eff_.pseudoInverse();
@@ -257,8 +255,8 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
   }
 
   // The simplex ends on a vertex (many rotors at a limit). Among the commands that produce the same
-  // wrench, move along the segment toward the pseudo-inverse of that wrench as far as the box allows:
-  // smoother commands, identical achieved wrench.
+  // wrench, move along the segment toward the pseudo-inverse of that wrench as far as the box
+  // allows: smoother commands, identical achieved wrench.
   const Rotors u_ref = P * (B * u_lp);
   float t = 0.f;
   for (int j = 0; j < n; ++j) {
@@ -289,16 +287,10 @@ AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& t
   }
   Rotors u;
   switch (method_) {
-    case AllocationMethod::PseudoInverseClip:
-      u = allocatePseudoInverseClip(d);
-      break;
-    case AllocationMethod::SequentialDesaturation:
-      u = allocateSequentialDesaturation(d);
-      break;
+    case AllocationMethod::PseudoInverseClip: u = allocatePseudoInverseClip(d); break;
+    case AllocationMethod::SequentialDesaturation: u = allocateSequentialDesaturation(d); break;
     case AllocationMethod::Prioritized:
-    default:
-      u = allocatePrioritized(d, out.iterations, out.status);
-      break;
+    default: u = allocatePrioritized(d, out.iterations, out.status); break;
   }
   const int n = eff_.rotorCount();
   for (int i = n; i < kMaxRotors; ++i) {

@@ -1,6 +1,6 @@
 // Member functions of LexicographicSimplex (declared in
-// fullact/control_allocation/detail/LexicographicSimplex.hpp, where the method is described). Included
-// by the translation units that solve LPs, which instantiate the sizes they use.
+// fullact/control_allocation/detail/LexicographicSimplex.hpp, where the method is described).
+// Included by the translation units that solve LPs, which instantiate the sizes they use.
 #pragma once
 
 #include <cmath>
@@ -11,7 +11,8 @@
 namespace fullact {
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
-typename LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::Status LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterations) {
+typename LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::Status
+LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterations) {
   iterations_ = 0;
   if (!dimensionsValid()) {
     return Status::BadInput;

@@ -103,8 +103,8 @@ Result FlightController::applyParameters() {
       geometry_pending_ = true;
     }
   }
-  out_.flags = r ? (out_.flags & ~static_cast<uint32_t>(kFcParamRejected))
-                 : (out_.flags | kFcParamRejected);
+  out_.flags =
+      r ? (out_.flags & ~static_cast<uint32_t>(kFcParamRejected)) : (out_.flags | kFcParamRejected);
   out_.param_message = r.message;
   return r;
 }
@@ -237,7 +237,8 @@ void FlightController::runRate(float dt, const VehicleState& state) {
   out_.allocation_status = a.status;
 }
 
-const FlightControllerOutput& FlightController::update(uint64_t time_us, const VehicleState& state) {
+const FlightControllerOutput& FlightController::update(uint64_t time_us,
+                                                       const VehicleState& state) {
   if (!params_seen_ || params_.generation() != seen_generation_) {
     (void)applyParameters();  // a refusal is reported through kFcParamRejected
   }

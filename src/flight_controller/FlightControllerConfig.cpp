@@ -19,7 +19,7 @@ Result FlightControllerParams::validate() const {
 }
 
 Result FlightControllerConfig::validate() const {
-  const Result parts[] = {controller.validate(),       position.validate(),
+  const Result parts[] = {controller.validate(),        position.validate(),
                           attitude_setpoint.validate(), thrust_setpoint.validate(),
                           attitude.validate(),          rate.validate(),
                           allocation.validate(),        commander.validate()};

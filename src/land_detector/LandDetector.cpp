@@ -3,7 +3,7 @@
 namespace fullact {
 
 namespace {
-constexpr float kMaxClimbRate = 0.1f;       // [m/s] |vertical speed| below this ...
+constexpr float kMaxClimbRate = 0.1f;        // [m/s] |vertical speed| below this ...
 constexpr float kMaxHorizontalSpeed = 0.3f;  // [m/s] ... and horizontal speed below this ...
 constexpr float kLowThrustFraction = 0.6f;   // ... with the thrust below this fraction of hover
 }  // namespace
@@ -27,8 +27,8 @@ Result LandDetector::setParams(const LandDetectorParams& params) {
 }
 
 bool LandDetector::update(float dt, const Vec3& velocity, float thrust_z) {
-  const bool still = std::fabs(velocity.z()) < kMaxClimbRate &&
-                     velocity.head<2>().norm() < kMaxHorizontalSpeed;
+  const bool still =
+      std::fabs(velocity.z()) < kMaxClimbRate && velocity.head<2>().norm() < kMaxHorizontalSpeed;
   const bool low_thrust = -thrust_z < kLowThrustFraction * params_.hover_thrust;
   time_ = (still && low_thrust && dt > 0.f) ? time_ + dt : 0.f;  // (NaN fails the tests: not still)
   landed_ = time_ > 0.f && time_ >= params_.trigger_time;

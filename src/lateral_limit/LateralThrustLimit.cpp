@@ -89,7 +89,8 @@ float gridAtan2(float y, float x) {
   const float lo = ax > ay ? ay : ax;
   const float a = lo / hi;
   const float s = a * a;
-  float r = a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
+  float r =
+      a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
   if (ay > ax) {
     r = 0.5f * kPi - r;
   }

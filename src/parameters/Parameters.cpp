@@ -131,7 +131,9 @@ bool ParameterStore::getByName(const char* name, float* out) const {
   return true;
 }
 
-bool ParameterStore::isDefault(ParamId id) const { return getFloat(id) == paramMeta(id).default_value; }
+bool ParameterStore::isDefault(ParamId id) const {
+  return getFloat(id) == paramMeta(id).default_value;
+}
 
 bool ParameterStore::lookup(void* ctx, const char* name, float* out) {
   if (ctx == nullptr) {
@@ -205,8 +207,8 @@ Result failLine(ParamLoadError* err, uint32_t line, const char* why) {
   return Result::failure(why);
 }
 
-Result parseLine(const char* begin, const char* end, uint32_t line_no, const ParamLoadOptions& options,
-                 ParamLoadError* err, ParsedLine* out) {
+Result parseLine(const char* begin, const char* end, uint32_t line_no,
+                 const ParamLoadOptions& options, ParamLoadError* err, ParsedLine* out) {
   out->has_param = false;
   while (begin < end && (isSpace(*begin) || *begin == '\r')) {
     ++begin;
@@ -239,7 +241,8 @@ Result parseLine(const char* begin, const char* end, uint32_t line_no, const Par
     ++n;
   }
   if (n != 5) {
-    return failLine(err, line_no, "too few fields (expected vehicle, component, name, value, type)");
+    return failLine(err, line_no,
+                    "too few fields (expected vehicle, component, name, value, type)");
   }
   long vehicle = 0;
   long component = 0;
@@ -383,9 +386,10 @@ Result writeParamsText(const ParameterStore& store, char* buf, size_t cap, size_
       total += static_cast<size_t>(n);
     }
   };
-  emit("# Onboard parameters for Vehicle %u\n#\n# Stack: FullAct\n#\n"
-       "# Vehicle-Id Component-Id Name Value Type\n",
-       static_cast<unsigned>(options.vehicle_id));
+  emit(
+      "# Onboard parameters for Vehicle %u\n#\n# Stack: FullAct\n#\n"
+      "# Vehicle-Id Component-Id Name Value Type\n",
+      static_cast<unsigned>(options.vehicle_id));
   for (size_t i = 0; i < kParamCount; ++i) {
     const ParamId id = static_cast<ParamId>(i);
     if (options.only_changed && store.isDefault(id)) {

@@ -85,8 +85,9 @@ Result PositionControlParams::validate() const {
     return Result::failure("MPC_THR_MIN, MPC_THR_MAX: thrust limits need 0 <= min < max <= 1");
   }
   if (!(hover_thrust > thr_min) || !(hover_thrust < thr_max)) {
-    return Result::failure("MPC_THR_HOVER: hover thrust must lie strictly between MPC_THR_MIN and "
-                           "MPC_THR_MAX");
+    return Result::failure(
+        "MPC_THR_HOVER: hover thrust must lie strictly between MPC_THR_MIN and "
+        "MPC_THR_MAX");
   }
   if (!(thr_xy_margin >= 0.f) || !(thr_xy_margin < 1.f)) {
     return Result::failure("MPC_THR_XY_MARG: horizontal thrust margin must be in [0, 1)");
@@ -102,8 +103,8 @@ Result PositionControl::setParams(const PositionControlParams& params) {
   if (!r) {
     return r;
   }
-  // Keep the vertical thrust continuous: thr_z = acc_z h / g - h must not change when h does, so the
-  // vertical integrator (part of acc_z) takes the difference.
+  // Keep the vertical thrust continuous: thr_z = acc_z h / g - h must not change when h does, so
+  // the vertical integrator (part of acc_z) takes the difference.
   const float h_old = params_.hover_thrust;
   const float h_new = params.hover_thrust;
   if (h_new != h_old) {
@@ -173,8 +174,8 @@ void PositionControl::setInputSetpoint(const TrajectorySetpoint& setpoint) {
 bool PositionControl::inputValid() const {
   bool valid = true;
   for (int i = 0; i < 3; ++i) {
-    valid = valid && (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i)) ||
-                      std::isfinite(acc_sp_(i)));
+    valid = valid &&
+            (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i)) || std::isfinite(acc_sp_(i)));
   }
   valid = valid && (std::isfinite(pos_sp_.x()) == std::isfinite(pos_sp_.y()));
   valid = valid && (std::isfinite(vel_sp_.x()) == std::isfinite(vel_sp_.y()));
@@ -210,14 +211,14 @@ bool PositionControl::update(float dt) {
 }
 
 void PositionControl::positionControl() {
-  // P on position; a NaN position setpoint gives NaN here and leaves the feed-forward velocity alone.
+  // P on position; a NaN position setpoint gives NaN here and leaves the feed-forward velocity
+  // alone.
   Vec3 vel_sp_position = (pos_sp_ - states_.position).cwiseProduct(params_.pos_p);
   addIfNotNan(vel_sp_, vel_sp_position);
   setZeroIfNan(vel_sp_position);
   // The part of the velocity that corrects the position error has priority over the feed-forward.
-  const Vec2 xy = control_math::constrainXY(vel_sp_position.head<2>(),
-                                            (vel_sp_ - vel_sp_position).head<2>(),
-                                            params_.vel_max_xy);
+  const Vec2 xy = control_math::constrainXY(
+      vel_sp_position.head<2>(), (vel_sp_ - vel_sp_position).head<2>(), params_.vel_max_xy);
   vel_sp_.x() = xy.x();
   vel_sp_.y() = xy.y();
   vel_sp_.z() = clampf(vel_sp_.z(), -params_.vel_max_up, params_.vel_max_down);  // NaN stays NaN
@@ -261,7 +262,8 @@ void PositionControl::velocityControl(float dt) {
   // Tracking anti-windup (Rundqwist 1990) on the horizontal integrator: feed back the part of the
   // acceleration demand that the saturated thrust does not produce.
   Vec2 thr_produced_xy = thr_sp_.head<2>();
-  if (isFinite(thr_xy_produced_) && thr_xy_produced_.squaredNorm() < thr_produced_xy.squaredNorm()) {
+  if (isFinite(thr_xy_produced_) &&
+      thr_xy_produced_.squaredNorm() < thr_produced_xy.squaredNorm()) {
     thr_produced_xy = thr_xy_produced_;  // cut further downstream (lateral limit, allocation)
   }
   const Vec2 acc_produced_xy = thr_produced_xy * (kGravity / params_.hover_thrust);
@@ -281,7 +283,8 @@ void PositionControl::accelerationControl() {
   // Planned thrust direction from the acceleration demand plus gravity, limited in tilt.
   const float z_specific_force = -kGravity + acc_sp_.z();
   // A demand to fall faster than gravity would point the thrust downward, which rotors cannot do:
-  // keep the direction in the upper half (PX4 with coupled acceleration could tilt arbitrarily here).
+  // keep the direction in the upper half (PX4 with coupled acceleration could tilt arbitrarily
+  // here).
   Vec3 body_z(-acc_sp_.x(), -acc_sp_.y(), std::fmax(-z_specific_force, 0.f));
   const float n = body_z.norm();
   body_z = (n > 1e-6f) ? Vec3(body_z / n) : Vec3(0.f, 0.f, 1.f);

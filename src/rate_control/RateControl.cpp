@@ -4,8 +4,8 @@ namespace fullact {
 
 namespace {
 bool nonNegative(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all(); }
-// Above this rate error the integrator gain fades to zero, so large transients (flips, gusts) do not
-// wind it up (PX4 uses the same 400 deg/s).
+// Above this rate error the integrator gain fades to zero, so large transients (flips, gusts) do
+// not wind it up (PX4 uses the same 400 deg/s).
 constexpr float kIntegratorFadeRate = deg2rad(400.f);
 }  // namespace
 
@@ -56,13 +56,15 @@ Result RateControl::setFeedForwardGain(const Vec3& ff) {
 
 Vec3 RateControl::update(const Vec3& rate, const Vec3& rate_sp, const Vec3& angular_accel, float dt,
                          bool landed) {
-  if (!rate.allFinite() || !rate_sp.allFinite() || !angular_accel.allFinite() || !std::isfinite(dt)) {
+  if (!rate.allFinite() || !rate_sp.allFinite() || !angular_accel.allFinite() ||
+      !std::isfinite(dt)) {
     return Vec3::Zero();
   }
   const Vec3 rate_error = rate_sp - rate;
   // D acts on the measurement (no derivative kick on setpoint steps).
   const Vec3 torque = params_.gain_p.cwiseProduct(rate_error) + rate_int_ -
-                      params_.gain_d.cwiseProduct(angular_accel) + params_.gain_ff.cwiseProduct(rate_sp);
+                      params_.gain_d.cwiseProduct(angular_accel) +
+                      params_.gain_ff.cwiseProduct(rate_sp);
   if (!landed && dt > 0.f) {
     updateIntegral(rate_error, dt);
   }

@@ -1,4 +1,5 @@
-// Where the MC_*RATE_* parameters flow into RateControl (PX4: mc_rate_control's parameters_updated).
+// Where the MC_*RATE_* parameters flow into RateControl (PX4: mc_rate_control's
+// parameters_updated).
 #include "fullact/rate_control/RateControl.hpp"
 
 namespace fullact {
@@ -13,8 +14,10 @@ void readParams(const ParameterStore& store, RateControlParams& out) {
       Vec3(f(ParamId::MC_ROLLRATE_I), f(ParamId::MC_PITCHRATE_I), f(ParamId::MC_YAWRATE_I)));
   out.gain_d = k.cwiseProduct(
       Vec3(f(ParamId::MC_ROLLRATE_D), f(ParamId::MC_PITCHRATE_D), f(ParamId::MC_YAWRATE_D)));
-  out.gain_ff = Vec3(f(ParamId::MC_ROLLRATE_FF), f(ParamId::MC_PITCHRATE_FF), f(ParamId::MC_YAWRATE_FF));
-  out.int_lim = Vec3(f(ParamId::MC_RR_INT_LIM), f(ParamId::MC_PR_INT_LIM), f(ParamId::MC_YR_INT_LIM));
+  out.gain_ff =
+      Vec3(f(ParamId::MC_ROLLRATE_FF), f(ParamId::MC_PITCHRATE_FF), f(ParamId::MC_YAWRATE_FF));
+  out.int_lim =
+      Vec3(f(ParamId::MC_RR_INT_LIM), f(ParamId::MC_PR_INT_LIM), f(ParamId::MC_YR_INT_LIM));
 }
 
 Result configure(RateControl& module, const ParameterStore& store) {

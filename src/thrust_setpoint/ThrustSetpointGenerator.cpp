@@ -18,8 +18,8 @@ bool fits(const Vec3& body, float l_max, float rel_tol = kRelTol) {
   return lateralOf(body).norm() <= l_max * (1.f + rel_tol) + 1e-7f;
 }
 
-// A table limit is an interpolation of start-up LPs on a 5 deg grid: settling its fixed point closer
-// than 0.1 % buys nothing and costs table look-ups.
+// A table limit is an interpolation of start-up LPs on a 5 deg grid: settling its fixed point
+// closer than 0.1 % buys nothing and costs table look-ups.
 constexpr float kTableRelTol = 1e-3f;
 
 // The same, looking the limit up only when there is lateral thrust to check.
@@ -27,8 +27,8 @@ bool fitsLimit(const Vec3& body, const LateralThrustLimit* limit, float rel_tol 
   return lateralOf(body).squaredNorm() < 1e-14f || fits(body, limitAt(limit, body), rel_tol);
 }
 
-// Largest s in [0, 1] with |b + s d| <= l_max (b, d: lateral parts). The set of such s is the interval
-// between the roots of |b + s d|^2 = l_max^2; false when it misses [0, 1].
+// Largest s in [0, 1] with |b + s d| <= l_max (b, d: lateral parts). The set of such s is the
+// interval between the roots of |b + s d|^2 = l_max^2; false when it misses [0, 1].
 bool upperScale(const Vec2& b, const Vec2& d, float l_max, float& s) {
   const float a = d.squaredNorm();
   if (a < 1e-12f) {
@@ -56,10 +56,10 @@ bool upperScale(const Vec2& b, const Vec2& d, float l_max, float& s) {
   return true;
 }
 
-// base + s * delta with the largest s in [0, 1] whose lateral part fits the limit. Both methods reduce
-// to this: Method 1 keeps base = vertical part, Method 2 keeps base = hover thrust. A direction and
-// thrust dependent limit is re-evaluated at the candidate until it settles, then checked.
-// l_full: the limit already looked up for base + delta, the unbounded demand.
+// base + s * delta with the largest s in [0, 1] whose lateral part fits the limit. Both methods
+// reduce to this: Method 1 keeps base = vertical part, Method 2 keeps base = hover thrust. A
+// direction and thrust dependent limit is re-evaluated at the candidate until it settles, then
+// checked. l_full: the limit already looked up for base + delta, the unbounded demand.
 Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* limit, float l_full,
                 uint16_t& flags, float& l_used) {
   const Vec2 b = lateralOf(base);
@@ -68,8 +68,8 @@ Vec3 boundedSum(const Vec3& base, const Vec3& delta, const LateralThrustLimit* l
   float l_max = l_full;
   bool ok = upperScale(b, d, l_max, s);
   if (limit != nullptr && limit->isTable() && ok) {
-    // The limit depends on where the candidate points: re-solve with the limit found there until the
-    // candidate fits (one or two passes, the table is smooth), else bisect toward the base.
+    // The limit depends on where the candidate points: re-solve with the limit found there until
+    // the candidate fits (one or two passes, the table is smooth), else bisect toward the base.
     bool settled = false;
     for (int i = 0; i < 3 && ok && !settled; ++i) {
       l_max = limitAt(limit, base + s * delta);
@@ -165,9 +165,9 @@ ThrustSetpoint ThrustSetpointGenerator::compute(const ThrustSetpointParams& p,
     out.thrust_body = boundedSum(f_ver, full - f_ver, limit, l_max, out.flags, l_max);
     out.flags |= kThrLateralBounded;
   } else {
-    // Method 2: hover thrust F_hov^B is the zero-acceleration baseline; F_des - F_hov is scaled as a
-    // whole, so the direction of the commanded acceleration is kept. Below hover the same baseline is
-    // used (the paper leaves this case open; docs/strategies.md explains the choice).
+    // Method 2: hover thrust F_hov^B is the zero-acceleration baseline; F_des - F_hov is scaled as
+    // a whole, so the direction of the commanded acceleration is kept. Below hover the same
+    // baseline is used (the paper leaves this case open; docs/strategies.md explains the choice).
     const Vec3 f_hov = r_bi.col(2) * (-p.hover_thrust);
     out.thrust_body = boundedSum(f_hov, full - f_hov, limit, l_max, out.flags, l_max);
     out.flags |= kThrLateralBounded;

@@ -126,7 +126,8 @@ TEST(AttitudeControl, ClosedLoopConvergesFromRandomAttitudes) {
   AttitudeControl ac;
   for (int trial = 0; trial < 200; ++trial) {
     const Quat qd = randomQuat(rng);
-    Quat q = (trial == 0) ? Quat(qd * Quat(Eigen::AngleAxisf(kPi, Vec3::UnitX()))) : randomQuat(rng);
+    Quat q =
+        (trial == 0) ? Quat(qd * Quat(Eigen::AngleAxisf(kPi, Vec3::UnitX()))) : randomQuat(rng);
     ASSERT_TRUE(ac.setAttitudeSetpoint(qd, 0.f).ok);
     for (int k = 0; k < 2500; ++k) {  // 10 s at 250 Hz
       q = integrate(q, ac.update(q), 0.004f);

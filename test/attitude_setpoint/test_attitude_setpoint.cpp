@@ -1,4 +1,5 @@
-// Attitude Setpoint Generator: hand-computed cases, properties over random inputs, switching, edges.
+// Attitude Setpoint Generator: hand-computed cases, properties over random inputs, switching,
+// edges.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,21 +44,25 @@ LateralThrustLimit constantLimit(float v) {
 
 }  // namespace
 
-// ---- hand-computed cases (docs/design.md, "Reference figures") ------------------------------------------------
+// ---- hand-computed cases (docs/design.md, "Reference figures")
+// ------------------------------------------------
 
 TEST(AttitudeSetpointWorked, FullAndMinimumTiltOneOneAcceleration) {
-  // Desired acceleration (1, 1, 0) m/s^2: thrust proportional to (1, 1, -g), lateral limit 0.5 m/s^2.
+  // Desired acceleration (1, 1, 0) m/s^2: thrust proportional to (1, 1, -g), lateral limit 0.5
+  // m/s^2.
   const Vec3 thrust(1.f, 1.f, -kGravity);
   const LateralThrustLimit lim = constantLimit(0.5f);
   EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::FullTilt, thrust, 0.f, &lim)), 8.206f, 2e-3f);
-  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 5.313f, 2e-3f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 5.313f,
+              2e-3f);
 }
 
 TEST(AttitudeSetpointWorked, FullAndMinimumTiltForwardAcceleration) {
   const Vec3 thrust(1.f, 0.f, -kGravity);
   const LateralThrustLimit lim = constantLimit(0.5f);
   EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::FullTilt, thrust, 0.f, &lim)), 5.822f, 2e-3f);
-  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 2.915f, 2e-3f);
+  EXPECT_NEAR(tiltDeg(steadyTarget(AttitudeStrategy::MinimumTilt, thrust, 0.f, &lim)), 2.915f,
+              2e-3f);
 }
 
 TEST(AttitudeSetpointWorked, FullTiltPointsBodyZAgainstThrust) {
@@ -68,8 +73,8 @@ TEST(AttitudeSetpointWorked, FullTiltPointsBodyZAgainstThrust) {
   EXPECT_NEAR(e.y(), -std::atan(0.2f), 1e-6f);
   EXPECT_NEAR(e.z(), 0.f, 1e-6f);
   // East thrust rolls right (positive roll).
-  const Vec3 e2 = eulerFromQuat(steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.f, 0.1f, -0.5f), 0.f,
-                                             nullptr));
+  const Vec3 e2 =
+      eulerFromQuat(steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.f, 0.1f, -0.5f), 0.f, nullptr));
   EXPECT_NEAR(e2.x(), std::atan(0.2f), 1e-6f);
 }
 
@@ -103,8 +108,9 @@ TEST(AttitudeSetpointWorked, FixedAttitudeIsPaperEulerMatrix) {
   p.roll = deg2rad(5.f);
   p.pitch = deg2rad(-3.f);
   const float yaw = deg2rad(40.f);
-  const Mat3 r = steadyTarget(AttitudeStrategy::FixedAttitude, Vec3(0.f, 0.f, -0.5f), yaw, nullptr, p)
-                     .toRotationMatrix();
+  const Mat3 r =
+      steadyTarget(AttitudeStrategy::FixedAttitude, Vec3(0.f, 0.f, -0.5f), yaw, nullptr, p)
+          .toRotationMatrix();
   const float cph = std::cos(p.roll), sph = std::sin(p.roll), cth = std::cos(p.pitch),
               sth = std::sin(p.pitch), cps = std::cos(yaw), sps = std::sin(yaw);
   Mat3 expected;  // the paper's fixed-attitude equation, term by term
@@ -190,11 +196,14 @@ TEST_P(AttitudeStrategyProperties, OrthonormalAndYawKept) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllStrategies, AttitudeStrategyProperties,
-                         ::testing::Values(AttitudeStrategy::FullTilt, AttitudeStrategy::MinimumTilt,
+                         ::testing::Values(AttitudeStrategy::FullTilt,
+                                           AttitudeStrategy::MinimumTilt,
                                            AttitudeStrategy::ZeroTilt, AttitudeStrategy::FixedTilt,
                                            AttitudeStrategy::FixedAttitude,
                                            AttitudeStrategy::FullPose),
-                         [](const ::testing::TestParamInfo<AttitudeStrategy>& tp) { return std::string(toString(tp.param)); });
+                         [](const ::testing::TestParamInfo<AttitudeStrategy>& tp) {
+                           return std::string(toString(tp.param));
+                         });
 
 TEST(AttitudeSetpointProperties, FullTiltTiltIsThrustAngle) {
   test::Rng rng(11u);
@@ -334,7 +343,8 @@ TEST(AttitudeSetpointGeneratorTest, CaptureTiltReproducesMeasuredAttitude) {
   in.thrust_ned = Vec3(0.f, 0.f, -0.5f);
   in.yaw = deg2rad(35.f);
   // Fixed-tilt with the captured values has the measured body z axis, at any yaw.
-  const Quat ft = steadyTarget(AttitudeStrategy::FixedTilt, in.thrust_ned, deg2rad(-70.f), nullptr, p);
+  const Quat ft =
+      steadyTarget(AttitudeStrategy::FixedTilt, in.thrust_ned, deg2rad(-70.f), nullptr, p);
   EXPECT_LT(((ft * Vec3::UnitZ()) - (measured * Vec3::UnitZ())).norm(), 1e-5f);
   // Fixed-attitude with the captured values at the measured yaw is the measured attitude.
   const Quat fa = steadyTarget(AttitudeStrategy::FixedAttitude, in.thrust_ned, in.yaw, nullptr, p);

@@ -1,5 +1,6 @@
-// ns per allocation: paper hexarotor (6 rotors) and omnidirectional octorotor (8 rotors), each method,
-// on a fixed set of random demands that are not attainable (the slow path) and on attainable ones.
+// ns per allocation: paper hexarotor (6 rotors) and omnidirectional octorotor (8 rotors), each
+// method, on a fixed set of random demands that are not attainable (the slow path) and on
+// attainable ones.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -126,4 +127,5 @@ BENCHMARK_CAPTURE(runAllocation, octo8_seq_desat_infeasible, "omni_octo.params",
                   AllocationMethod::SequentialDesaturation, false);
 BENCHMARK_CAPTURE(allocationLatency, hexa6_prioritized_infeasible, "paper_hexa.params");
 BENCHMARK_CAPTURE(allocationLatency, octo8_prioritized_infeasible, "omni_octo.params");
-BENCHMARK_CAPTURE(lateralTable, hexa6_startup_table, "paper_hexa.params")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lateralTable, hexa6_startup_table, "paper_hexa.params")
+    ->Unit(benchmark::kMillisecond);

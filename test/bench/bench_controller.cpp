@@ -1,9 +1,12 @@
 // One controller step in ns.
-//   BM_FullStep        every loop in every call (position + attitude and thrust setpoint generators +
-//                      attitude + rate + allocation), replaying the states of a real closed-loop flight
-//                      (ideal rigid body, paper hexarotor, 2 m step): the 1 us target.
+//   BM_FullStep        every loop in every call (position + attitude and thrust setpoint generators
+//   +
+//                      attitude + rate + allocation), replaying the states of a real closed-loop
+//                      flight (ideal rigid body, paper hexarotor, 2 m step): the 1 us
+//                      target.
 //   BM_RateLoopStep    the same flight with the default 50/250/1000 Hz rates, per 1 kHz call.
-//   BM_FullStepSaturated  every loop, with inconsistent wobbling states that saturate the allocation
+//   BM_FullStepSaturated  every loop, with inconsistent wobbling states that saturate the
+//   allocation
 //                      (the prioritized LP path): a worst case, not a flight.
 #include <benchmark/benchmark.h>
 
@@ -11,11 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "flight_controller/rigid_body.hpp"  // the closed-loop tests' ideal rigid body
 #include "fullact/attitude_control/AttitudeControl.hpp"
 #include "fullact/flight_controller/FlightController.hpp"
 #include "fullact/position_control/PositionControl.hpp"
 #include "fullact/rate_control/RateControl.hpp"
-#include "flight_controller/rigid_body.hpp"  // the closed-loop tests' ideal rigid body
 
 using namespace fullact;
 
@@ -51,7 +54,8 @@ bool initAndArm(benchmark::State& st, FlightController& fc) {
 VehicleState wobble(int k) {
   VehicleState s;
   const float t = static_cast<float>(k) * 1e-3f;
-  s.position = Vec3(0.3f * std::sin(t), 0.2f * std::cos(0.7f * t), -2.5f + 0.1f * std::sin(1.3f * t));
+  s.position =
+      Vec3(0.3f * std::sin(t), 0.2f * std::cos(0.7f * t), -2.5f + 0.1f * std::sin(1.3f * t));
   s.velocity = Vec3(0.3f * std::cos(t), -0.14f * std::sin(0.7f * t), 0.13f * std::cos(1.3f * t));
   s.attitude = quatFromEuler(0.05f * std::sin(2.f * t), 0.04f * std::cos(1.7f * t), 0.3f);
   s.body_rates = Vec3(0.1f * std::cos(2.f * t), -0.07f * std::sin(1.7f * t), 0.01f);
@@ -98,8 +102,8 @@ void BM_FullStepSaturated(benchmark::State& st) {
 }
 BENCHMARK(BM_FullStepSaturated)->DenseRange(0, 5)->ArgName("FA_ATT_MODE");
 
-// Flies the rigid body: takeoff, then a step to (2, 1, -3); records the controller at the start of the
-// step and the states it then sees, so the benchmark replays exactly that flight.
+// Flies the rigid body: takeoff, then a step to (2, 1, -3); records the controller at the start of
+// the step and the states it then sees, so the benchmark replays exactly that flight.
 struct Recording {
   std::optional<FlightController> snapshot;
   std::vector<VehicleState> states;

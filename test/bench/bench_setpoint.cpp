@@ -1,20 +1,20 @@
-// ns per call of each attitude strategy together with each thrust method (the paper's per-loop cost),
-// with the paper's constant lateral limit and with the paper hexarotor's attainable-thrust table.
-// The inputs lean up to 0.4 sideways, so the bounded methods do bound most of the time.
+// ns per call of each attitude strategy together with each thrust method (the paper's per-loop
+// cost), with the paper's constant lateral limit and with the paper hexarotor's attainable-thrust
+// table. The inputs lean up to 0.4 sideways, so the bounded methods do bound most of the time.
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <cstdlib>
-#include <string>
 #include <random>
+#include <string>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/control_allocation/AirframeGeometry.hpp"
 #include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/Effectiveness.hpp"
 #include "fullact/parameters/Parameters.hpp"
-#include "param_file.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
+#include "param_file.hpp"
 
 using namespace fullact;
 
@@ -43,8 +43,8 @@ const Inputs& inputs() {
   return in;
 }
 
-// The paper's constant limit, or the attainable-thrust table of the paper hexarotor computed from its
-// airframe file, as the flight controller uses it with FA_LAT_MAX < 0.
+// The paper's constant limit, or the attainable-thrust table of the paper hexarotor computed from
+// its airframe file, as the flight controller uses it with FA_LAT_MAX < 0.
 LateralThrustLimit makeLimit(bool table) {
   LateralThrustLimit l;
   (void)l.setConstant(0.15f);  // (a valid constant)
@@ -52,7 +52,8 @@ LateralThrustLimit makeLimit(bool table) {
     ParameterStore store;
     AirframeGeometry geometry;
     Effectiveness eff;
-    const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params";
+    const std::string path =
+        std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params";
     if (!board::loadParamFile(store, path).ok ||
         !geometryFromParameters(&ParameterStore::lookup, &store, geometry) ||
         !eff.setGeometry(geometry) || !computeLateralThrustLimit(eff, l)) {

@@ -12,9 +12,8 @@ namespace {
 void BM_SitlRealTimeFactor(benchmark::State& state) {
   Scenario sc;
   std::string error;
-  const std::string path =
-      std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" +
-      (state.range(0) == 0 ? "paper_waypoints.yaml" : "zero_tilt_gusts.yaml");
+  const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" +
+                           (state.range(0) == 0 ? "paper_waypoints.yaml" : "zero_tilt_gusts.yaml");
   if (!loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) {
     state.SkipWithError(error.c_str());
     return;

@@ -1,5 +1,6 @@
 // Throughput of the SITL plant alone (no controller): the paper hexarotor at 1 kHz. The counter
-// sim_s_per_wall_s is the real-time factor of the model; the closed loop adds the controller's cost.
+// sim_s_per_wall_s is the real-time factor of the model; the closed loop adds the controller's
+// cost.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -57,8 +58,8 @@ void run(benchmark::State& bench, Setup setup) {
     benchmark::DoNotOptimize(sim.state());
   }
   bench.SetItemsProcessed(static_cast<int64_t>(bench.iterations()));
-  bench.counters["sim_s_per_wall_s"] =
-      benchmark::Counter(static_cast<double>(bench.iterations()) * sim.dt(), benchmark::Counter::kIsRate);
+  bench.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(bench.iterations()) * sim.dt(), benchmark::Counter::kIsRate);
 }
 
 void BM_SimStepHexaCalm(benchmark::State& s) { run(s, Setup::Calm); }

@@ -1,5 +1,6 @@
-// Test helper: reads a boards/airframes/*.params file (QGroundControl text format) into a name->value
-// map and builds the geometry through geometryFromParameters, as the firmware does from its store.
+// Test helper: reads a boards/airframes/*.params file (QGroundControl text format) into a
+// name->value map and builds the geometry through geometryFromParameters, as the firmware does from
+// its store.
 #pragma once
 
 #include <map>
@@ -15,8 +16,8 @@ namespace fullact::test {
 
 using ParamMap = std::map<std::string, float>;
 
-// Loaded with the boards' .params reader (the one fullact_sitl uses), then copied into a map so tests
-// can remove or change single entries.
+// Loaded with the boards' .params reader (the one fullact_sitl uses), then copied into a map so
+// tests can remove or change single entries.
 inline ParamMap readParams(const std::string& file) {
   const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/" + file;
   ParameterStore store;

@@ -1,5 +1,5 @@
-// ActuatorEffectivenessRotors: from the store to effectiveness and lateral table, change detection of
-// the geometry parameters only, and a refused geometry that changes nothing.
+// ActuatorEffectivenessRotors: from the store to effectiveness and lateral table, change detection
+// of the geometry parameters only, and a refused geometry that changes nothing.
 #include <gtest/gtest.h>
 
 #include "fullact/control_allocation/ActuatorEffectivenessRotors.hpp"

@@ -1,11 +1,11 @@
 // Quality of the allocation methods on 10,000 random infeasible demands for the paper hexarotor,
-// against the exact optimum of the prioritised problem. The problem, level by level (roll/pitch, then
-// yaw, then thrust z, then lateral thrust), over commands in [u_min, 1]: achieve s times the level's
-// demand with the largest s in [0, 1], without changing what the earlier levels achieved (so each
-// level keeps its demand's direction); if no s can be met, the least L1 distance from the segment
-// {s d, s in [0, 1]} instead. The reference solves it in double with the tests' dense simplex
-// (support/dense_simplex.hpp: standard form, Bland's rule, one LP per objective with the earlier
-// optima as constraints), independent of the library's bounded lexicographic simplex.
+// against the exact optimum of the prioritised problem. The problem, level by level (roll/pitch,
+// then yaw, then thrust z, then lateral thrust), over commands in [u_min, 1]: achieve s times the
+// level's demand with the largest s in [0, 1], without changing what the earlier levels achieved
+// (so each level keeps its demand's direction); if no s can be met, the least L1 distance from the
+// segment {s d, s in [0, 1]} instead. The reference solves it in double with the tests' dense
+// simplex (support/dense_simplex.hpp: standard form, Bland's rule, one LP per objective with the
+// earlier optima as constraints), independent of the library's bounded lexicographic simplex.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -158,7 +158,7 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   int samples = 0;
   int tried = 0;
   int worst_iterations = 0;
-  int lateral_scaled = 0;      // samples whose lateral pair was reached as a scaled demand
+  int lateral_scaled = 0;  // samples whose lateral pair was reached as a scaled demand
   double worst_ang_excess = 0.0;
   double worst_rp_perp = 0.0;  // roll/pitch torque across the demand, normalized
   double worst_lat_perp = 0.0;
@@ -291,17 +291,21 @@ TEST(AllocationQuality, PaperHexaRandomInfeasibleDemands) {
   }
   std::printf("worst angular excess over the optimum: %.3g; most simplex pivots: %d\n",
               worst_ang_excess, worst_iterations);
-  std::printf("worst roll/pitch torque across the demand: %.3g; lateral scaled in %d samples, "
-              "worst across: %.3g\n",
-              worst_rp_perp, lateral_scaled, worst_lat_perp);
+  std::printf(
+      "worst roll/pitch torque across the demand: %.3g; lateral scaled in %d samples, "
+      "worst across: %.3g\n",
+      worst_rp_perp, lateral_scaled, worst_lat_perp);
 
-  std::printf("samples a baseline wins on the first differing class by bending the roll/pitch "
-              "direction: pinv+clip %d, seq. desaturation %d\n",
-              direction_traded[1], direction_traded[2]);
-  // Rare, and only ever by the direction trade: a handful in 10,000 would mean the optimum got worse.
+  std::printf(
+      "samples a baseline wins on the first differing class by bending the roll/pitch "
+      "direction: pinv+clip %d, seq. desaturation %d\n",
+      direction_traded[1], direction_traded[2]);
+  // Rare, and only ever by the direction trade: a handful in 10,000 would mean the optimum got
+  // worse.
   EXPECT_LE(direction_traded[1] + direction_traded[2], 5);
-  std::printf("by demand class (first level the optimum cannot give in full): samples, mean "
-              "ang.acc error rad/s2 and mean L1 error per axis class, per method\n");
+  std::printf(
+      "by demand class (first level the optimum cannot give in full): samples, mean "
+      "ang.acc error rad/s2 and mean L1 error per axis class, per method\n");
   for (int c = 0; c < 4; ++c) {
     std::printf("saturates at %-10s %5d", classes[c], class_count[c]);
     for (int m = 0; m < 3; ++m) {

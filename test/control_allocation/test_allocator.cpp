@@ -17,7 +17,8 @@ const AllocationMethod kMethods[] = {AllocationMethod::PseudoInverseClip,
                                      AllocationMethod::SequentialDesaturation,
                                      AllocationMethod::Prioritized};
 
-ControlAllocator makeAllocator(const char* file, AllocationMethod m = AllocationMethod::Prioritized) {
+ControlAllocator makeAllocator(const char* file,
+                               AllocationMethod m = AllocationMethod::Prioritized) {
   ControlAllocator a;
   EXPECT_TRUE(a.setEffectiveness(test::loadEffectiveness(file)));
   a.setMethod(m);
@@ -108,9 +109,10 @@ TEST(ControlAllocator, LateralGivesWayFirst) {
 // Yaw authority of the paper hexa at hover, by hand. Each rotor gives kappa = 0.1567 m of yaw per
 // newton (lever 0.2 m against drag 0.0433 m, test_geometry), with the sign alternating. Zero roll,
 // pitch and lateral force leave the even rotors one thrust T_e and the odd ones T_o; hover needs
-// 3 (T_e + T_o) cos 30 = 72.83 N, i.e. T_e + T_o = 28.03 N. The most yaw, 3 kappa (T_e - T_o), is at
-// T_e = 26.365 N (full), T_o = 1.668 N: 74.09 N * 0.1567 m = 11.61 N m (18.03 N m with the opposite
-// tilt sense, whose kappa is 0.2433 m). Thrust z ranked above yaw, so the scale falls on yaw.
+// 3 (T_e + T_o) cos 30 = 72.83 N, i.e. T_e + T_o = 28.03 N. The most yaw, 3 kappa (T_e - T_o), is
+// at T_e = 26.365 N (full), T_o = 1.668 N: 74.09 N * 0.1567 m = 11.61 N m (18.03 N m with the
+// opposite tilt sense, whose kappa is 0.2433 m). Thrust z ranked above yaw, so the scale falls on
+// yaw.
 TEST(ControlAllocator, PaperHexaYawAuthorityAtHoverByHand) {
   ControlAllocator a = makeAllocator("paper_hexa.params");
   a.setPriority(AllocationPriority::RollPitchThrustYawLateral);
@@ -122,7 +124,8 @@ TEST(ControlAllocator, PaperHexaYawAuthorityAtHoverByHand) {
   EXPECT_NEAR(expected, 11.61f, 0.01f);
   for (float sign : {1.f, -1.f}) {
     const AllocationOutput o = a.allocate(Vec3(0.f, 0.f, sign), Vec3(0.f, 0.f, -hover));
-    EXPECT_NEAR(o.torque_achieved.z() * a.effectiveness().torqueScale(), sign * expected, 1e-3f * expected);
+    EXPECT_NEAR(o.torque_achieved.z() * a.effectiveness().torqueScale(), sign * expected,
+                1e-3f * expected);
     EXPECT_NEAR(o.thrust_achieved.z(), -hover, 1e-5f);
     EXPECT_LT(o.torque_achieved.head<2>().cwiseAbs().maxCoeff(), 1e-5f);
     EXPECT_LT(o.thrust_achieved.head<2>().cwiseAbs().maxCoeff(), 1e-5f);
@@ -301,8 +304,8 @@ TEST(ControlAllocator, BadInput) {
   // NaN components are "no demand" on that axis.
   for (AllocationMethod m : kMethods) {
     a.setMethod(m);
-    const AllocationOutput o = a.allocate(Vec3(std::nanf(""), 0.f, INFINITY),
-                                          Vec3(0.f, std::nanf(""), -0.5f));
+    const AllocationOutput o =
+        a.allocate(Vec3(std::nanf(""), 0.f, INFINITY), Vec3(0.f, std::nanf(""), -0.5f));
     const AllocationOutput ref = a.allocate(Vec3::Zero(), Vec3(0.f, 0.f, -0.5f));
     for (int i = 0; i < 6; ++i) {
       EXPECT_TRUE(std::isfinite(o.u[static_cast<size_t>(i)]));

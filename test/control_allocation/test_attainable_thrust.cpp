@@ -1,4 +1,5 @@
-// Attainable thrust at zero torque (exact LP) against docs/design.md's reference figures and against the allocator.
+// Attainable thrust at zero torque (exact LP) against docs/design.md's reference figures and
+// against the allocator.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -36,16 +37,19 @@ TEST(AttainableThrust, PaperHexaMatchesDesignNumbers) {
               static_cast<double>(kWeightN), static_cast<double>(lo), static_cast<double>(hi),
               static_cast<double>(rad2deg(lo_dir)));
   EXPECT_NEAR(lo, 18.52f, 0.01f * 18.52f);
-  // With the authors' sideward sense the worst directions are 0, 120 and 240 deg (docs/allocation.md:
-  // the opposite sense gives the same cross-section turned by 180 deg, worst at 60, 180, 300 deg).
+  // With the authors' sideward sense the worst directions are 0, 120 and 240 deg
+  // (docs/allocation.md: the opposite sense gives the same cross-section turned by 180 deg, worst
+  // at 60, 180, 300 deg).
   for (float worst : {0.f, 120.f, 240.f}) {
-    EXPECT_NEAR(attainableLateralThrust(eff, deg2rad(worst), normal) * fmax, lo, 1e-3f * lo) << worst;
+    EXPECT_NEAR(attainableLateralThrust(eff, deg2rad(worst), normal) * fmax, lo, 1e-3f * lo)
+        << worst;
     EXPECT_GT(attainableLateralThrust(eff, deg2rad(worst + 60.f), normal) * fmax, 1.05f * lo)
         << worst + 60.f;
   }
   // The reference figure 21.39 N is the value along the arms (30 deg from a worst direction). The
-  // exact cross-section is a polygon whose long edges face the worst directions, so the radial limit
-  // along an edge is h / cos(angle from its normal) and peaks at the vertices, 34 deg from it.
+  // exact cross-section is a polygon whose long edges face the worst directions, so the radial
+  // limit along an edge is h / cos(angle from its normal) and peaks at the vertices, 34 deg from
+  // it.
   for (float arm : {30.f, 90.f, 150.f, 210.f, 270.f, 330.f}) {
     EXPECT_NEAR(attainableLateralThrust(eff, deg2rad(arm), normal) * fmax, 21.39f, 0.01f * 21.39f);
   }
@@ -56,9 +60,9 @@ TEST(AttainableThrust, PaperHexaMatchesDesignNumbers) {
   EXPECT_NEAR(hi, lo / std::cos(deg2rad(34.f)), 0.01f * hi);
   // Three-fold symmetry: the worst direction repeats every 120 deg.
   for (int k = 1; k < 3; ++k) {
-    const float v = attainableLateralThrust(eff, lo_dir + deg2rad(120.f * static_cast<float>(k)),
-                                            normal) *
-                    fmax;
+    const float v =
+        attainableLateralThrust(eff, lo_dir + deg2rad(120.f * static_cast<float>(k)), normal) *
+        fmax;
     EXPECT_NEAR(v, lo, 1e-3f * lo);
   }
 }
@@ -104,7 +108,8 @@ TEST(AttainableThrust, TableMatchesDirectLpAndInterpolates) {
   ASSERT_TRUE(computeLateralThrustLimit(eff, lim));
   ASSERT_TRUE(lim.isTable());
   // Grid points equal the LP; the table is 0 where the normal thrust itself is unattainable (0 and
-  // full thrust: the idle command makes zero normal thrust impossible, full thrust leaves no margin).
+  // full thrust: the idle command makes zero normal thrust impossible, full thrust leaves no
+  // margin).
   EXPECT_FLOAT_EQ(lim.maxLateral(0.f, 0.f), 0.f);
   EXPECT_NEAR(lim.maxLateral(0.f, 1.f), 0.f, 1e-4f);
   for (int i = 0; i < LateralThrustLimit::kDirections; i += 7) {

@@ -53,7 +53,8 @@ TEST(Effectiveness, PaperHexaRotor0FollowsTheAuthorsModel) {
 // deg, (0, sin 20, -cos 20), clockwise; rotor 1 on +y with +10 deg, (sin 10, 0, -cos 10).
 TEST(Effectiveness, TiltedAirframesFollowTheirSources) {
   const AirframeGeometry fork = test::loadGeometry("hexa_x_tilt.params");
-  EXPECT_LT((fork.rotors[0].axis.normalized() - Vec3(-0.25f, 0.4330127f, -0.8660254f)).norm(), 1e-5f);
+  EXPECT_LT((fork.rotors[0].axis.normalized() - Vec3(-0.25f, 0.4330127f, -0.8660254f)).norm(),
+            1e-5f);
   EXPECT_GT(fork.rotors[0].km, 0.f);
   EXPECT_LT((fork.rotors[1].axis.normalized() - Vec3(0.5f, 0.f, -0.8660254f)).norm(), 1e-5f);
   EXPECT_LT(fork.rotors[1].km, 0.f);

@@ -36,8 +36,10 @@ json answer(const json& line) {
 }  // namespace
 
 TEST(OpsAllocation, AllocateHoverAndLateral) {
-  const json out = answer(
-      {{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0, -72.83}}, {"moment_Nm", {0, 0, 0}}});
+  const json out = answer({{"op", "allocate"},
+                           {"airframe", kHexa},
+                           {"force_N", {0, 0, -72.83}},
+                           {"moment_Nm", {0, 0, 0}}});
   ASSERT_EQ(out["u"].size(), 6u);
   for (const auto& u : out["u"]) {
     EXPECT_NEAR(u.get<double>(), 72.83 / 136.997, 1e-4);
@@ -47,10 +49,10 @@ TEST(OpsAllocation, AllocateHoverAndLateral) {
 
   // 30 N sideways is beyond the 18.5..22.3 N the airframe has: lateral gives way, moment stays 0.
   const json sat = answer({{"op", "allocate"},
-                                                    {"airframe", kHexa},
-                                                    {"force_N", {30, 0, -72.83}},
-                                                    {"moment_Nm", {0, 0, 0}},
-                                                    {"method", "prioritized"}});
+                           {"airframe", kHexa},
+                           {"force_N", {30, 0, -72.83}},
+                           {"moment_Nm", {0, 0, 0}},
+                           {"method", "prioritized"}});
   EXPECT_TRUE(sat["saturated"].get<bool>());
   EXPECT_NEAR(sat["force_N"][2].get<double>(), -72.83, 1e-3);
   EXPECT_GT(sat["force_N"][0].get<double>(), 18.0);
@@ -76,9 +78,11 @@ TEST(OpsAllocation, BadLinesNameTheProblem) {
   EXPECT_NE(errorOf({{"op", "allocate"}, {"force_N", {0, 0, 0}}, {"moment_Nm", {0, 0, 0}}})
                 .find("airframe"),
             std::string::npos);
-  EXPECT_NE(errorOf({{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0}}, {"moment_Nm", {0, 0, 0}}})
-                .find("force_N"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(
+          {{"op", "allocate"}, {"airframe", kHexa}, {"force_N", {0, 0}}, {"moment_Nm", {0, 0, 0}}})
+          .find("force_N"),
+      std::string::npos);
   EXPECT_NE(errorOf({{"op", "allocate"},
                      {"airframe", kHexa},
                      {"force_N", {0, 0, 0}},
@@ -90,8 +94,10 @@ TEST(OpsAllocation, BadLinesNameTheProblem) {
                 .find("normal_force_N"),
             std::string::npos);
   EXPECT_NE(errorOf({{"op", "spin"}, {"airframe", kHexa}}).find("op"), std::string::npos);
-  EXPECT_NE(errorOf({{"op", "lateral_limit"}, {"airframe", "/nonexistent.params"},
-                     {"normal_force_N", 1}, {"direction", 0}})
+  EXPECT_NE(errorOf({{"op", "lateral_limit"},
+                     {"airframe", "/nonexistent.params"},
+                     {"normal_force_N", 1},
+                     {"direction", 0}})
                 .find("cannot open"),
             std::string::npos);
 }
@@ -103,8 +109,8 @@ TEST(OpsAllocation, MalformedFilesAreRefusedWithTheLine) {
   fullact::AirframeGeometry geometry;
   std::string why;
   EXPECT_FALSE(readAirframeParams(writeTemp("a.params", "1\t1\tCA_ROTOR_COUNT\n"), store, why));
-  EXPECT_FALSE(readAirframeParams(
-      writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"), store, why));
+  EXPECT_FALSE(readAirframeParams(writeTemp("b.params", "# c\n\n1\t1\tCA_ROTOR_COUNT\tsix\t6\n"),
+                                  store, why));
   EXPECT_NE(why.find(":3:"), std::string::npos) << why;
   EXPECT_FALSE(readAirframeParams(
       writeTemp("c.params", "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_XY_P\t2\t9\n"), store, why));

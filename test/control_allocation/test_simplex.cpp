@@ -1,9 +1,9 @@
 // LexicographicSimplex on small problems solved by hand, in float and in double: levels in order,
 // finished levels kept, infeasible rows met as nearly as possible, warm starts, bad input, the
 // iteration cap. Then thousands of random problems checked level by level against an independent
-// solver (the tests' dense textbook simplex, support/dense_simplex.hpp, in long double), and against
-// the library itself solving only a prefix of the levels: a later level never makes an earlier one
-// worse.
+// solver (the tests' dense textbook simplex, support/dense_simplex.hpp, in long double), and
+// against the library itself solving only a prefix of the levels: a later level never makes an
+// earlier one worse.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -147,7 +147,6 @@ TYPED_TEST(Simplex, IterationCapLeavesABoundedIterate) {
   }
 }
 
-
 // ---- random problems against an independent solver --------------------------------------------
 
 namespace {
@@ -257,11 +256,12 @@ Problem randomProblem(std::mt19937& rng) {
 }
 
 // The least value of each level in turn, by the tests' dense simplex in long double (a 64-bit
-// mantissa, so that its own round-off stays far below what it judges). Columns: x' = x - lo with box
-// rows x' + s = hi - lo, the elastic slacks p, q (the starting basis takes q_i or p_i by the sign of
-// row i's residual at x = lo), and a slack t_l per held level. Once level k is minimized it is held,
-// for the levels after it, at most at hold(k, its least value), plus 1e-15 (relative) of room for
-// the solver's round-off: at the least value itself for the lexicographic optimum, or elsewhere.
+// mantissa, so that its own round-off stays far below what it judges). Columns: x' = x - lo with
+// box rows x' + s = hi - lo, the elastic slacks p, q (the starting basis takes q_i or p_i by the
+// sign of row i's residual at x = lo), and a slack t_l per held level. Once level k is minimized it
+// is held, for the levels after it, at most at hold(k, its least value), plus 1e-15 (relative) of
+// room for the solver's round-off: at the least value itself for the lexicographic optimum, or
+// elsewhere.
 template <typename Hold>
 std::vector<double> textbookLevels(const Problem& P, Hold hold) {
   using Real = long double;
@@ -308,8 +308,9 @@ std::vector<double> textbookLevels(const Problem& P, Hold hold) {
 
 // The library's answer on the first `levels` levels of P.
 template <typename S>
-typename LexicographicSimplex<S, kRows, kStructs, kLevels>::Status libraryAnswer(
-    const Problem& P, int levels, double* x) {
+typename LexicographicSimplex<S, kRows, kStructs, kLevels>::Status libraryAnswer(const Problem& P,
+                                                                                 int levels,
+                                                                                 double* x) {
   LexicographicSimplex<S, kRows, kStructs, kLevels> lp;
   lp.reset(P.m, P.n, levels);
   for (int i = 0; i < P.m; ++i) {

@@ -1,5 +1,5 @@
-// DerivativeEstimator: exact on a ramp once settled, the first-order filter's step response by hand,
-// priming, skipped non-finite samples, the unfiltered case.
+// DerivativeEstimator: exact on a ramp once settled, the first-order filter's step response by
+// hand, priming, skipped non-finite samples, the unfiltered case.
 #include <gtest/gtest.h>
 
 #include "fullact/derivative_estimator/DerivativeEstimator.hpp"
@@ -14,7 +14,8 @@ TEST(DerivativeEstimator, FirstSamplePrimesThenFiltersTheDifferenceQuotient) {
   // alpha = dt / (dt + 1 / (2 pi fc)) = 0.001 / (0.001 + 0.0318310) = 0.0304226.
   const Vec3 v = d.update(0.001f, Vec3(3.002f, 0.f, 0.f));
   EXPECT_NEAR(v.x(), 2.f * 0.0304226f, 2e-4f);
-  for (int k = 2; k < 2000; ++k) d.update(0.001f, Vec3(3.f + 0.002f * static_cast<float>(k), 0.f, 0.f));
+  for (int k = 2; k < 2000; ++k)
+    d.update(0.001f, Vec3(3.f + 0.002f * static_cast<float>(k), 0.f, 0.f));
   EXPECT_NEAR(d.value().x(), 2.f, 2e-3f);  // settled on the ramp
 }
 

@@ -1,6 +1,6 @@
-// A tiny ideal rigid body for closed-loop tests of the FlightController (not the SITL): rotor thrust
-// is exactly CT * u (no motor lag), the wrench is the allocation's physical effectiveness times u,
-// and a flat ground at z = 0 holds the vehicle (no bounce, no sliding). Double precision.
+// A tiny ideal rigid body for closed-loop tests of the FlightController (not the SITL): rotor
+// thrust is exactly CT * u (no motor lag), the wrench is the allocation's physical effectiveness
+// times u, and a flat ground at z = 0 holds the vehicle (no bounce, no sliding). Double precision.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -45,7 +45,8 @@ struct RigidBody {
   void step(const Effectiveness& eff, const FlightControllerOutput& out, double dt) {
     Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
     for (int i = 0; i < out.count; ++i) {
-      wrench += eff.physicalMatrix().col(i).cast<double>() * static_cast<double>(out.u[static_cast<size_t>(i)]);
+      wrench += eff.physicalMatrix().col(i).cast<double>() *
+                static_cast<double>(out.u[static_cast<size_t>(i)]);
     }
     const Eigen::Vector3d torque = wrench.head<3>();
     const Eigen::Vector3d force_body = wrench.tail<3>();

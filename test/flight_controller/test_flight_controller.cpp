@@ -91,8 +91,8 @@ class RotorRanges {
 
 // Minimum-tilt's character, checked at every attitude update against the desired thrust F_des
 // (paper section 3): when the lateral limit takes the horizontal demand, level; otherwise it tilts
-// toward the demand's horizontal direction, by less than full-tilt's chi (the angle of F_des from the
-// vertical), just so much that the rest, |F_des| sin(mu) with mu = chi - lambda, is what the
+// toward the demand's horizontal direction, by less than full-tilt's chi (the angle of F_des from
+// the vertical), just so much that the rest, |F_des| sin(mu) with mu = chi - lambda, is what the
 // lateral limit gives at that attitude's normal thrust |F_des| cos(mu), in the body direction of
 // the demand. Worst values seen.
 struct MinimumTiltWatch {
@@ -169,7 +169,8 @@ TEST(FlightController, DisarmedZeroArmedIdle) {
   EXPECT_FALSE(out2.flags & kFcUnderactuated);
 }
 
-// Loop rates: 1 kHz calls run position at FA_POS_LOOP_HZ, attitude at FA_ATT_LOOP_HZ, rate every call.
+// Loop rates: 1 kHz calls run position at FA_POS_LOOP_HZ, attitude at FA_ATT_LOOP_HZ, rate every
+// call.
 TEST(FlightController, MultiRateScheduling) {
   for (float pos_hz : {50.f, 60.f, 100.f}) {
     Sim s;
@@ -212,9 +213,9 @@ TEST(FlightController, TakeoffHoverAndLand) {
 }
 
 // Hover and a position step converge with each attitude strategy, every rotor command within its
-// CA_ROTORn limits all along; the strategies show their character on the way: zero-tilt stays level,
-// full-tilt leans, minimum-tilt is level while the lateral limit takes the demand and otherwise
-// leans less than full-tilt would (MinimumTiltWatch; the paper's numbers in
+// CA_ROTORn limits all along; the strategies show their character on the way: zero-tilt stays
+// level, full-tilt leans, minimum-tilt is level while the lateral limit takes the demand and
+// otherwise leans less than full-tilt would (MinimumTiltWatch; the paper's numbers in
 // MinimumTiltTiltsOnlyForWhatLateralThrustCannotGive).
 class StrategyTest : public ::testing::TestWithParam<int> {};
 
@@ -264,7 +265,8 @@ TEST_P(StrategyTest, HoverAndStepConverge) {
       EXPECT_GT(max_tilt, deg2rad(5.f));
       EXPECT_LT(tilt_now, deg2rad(0.5f));
       break;
-    case 1:  // minimum-tilt: both regimes occur on the step (the tilted one for the first 0.1-0.25 s)
+    case 1:  // minimum-tilt: both regimes occur on the step (the tilted one for the first 0.1-0.25
+             // s)
       EXPECT_GT(min_tilt.level, 100);
       EXPECT_GE(min_tilt.tilted, 10);
       EXPECT_LT(min_tilt.level_tilt, deg2rad(0.01f));
@@ -283,18 +285,16 @@ TEST_P(StrategyTest, HoverAndStepConverge) {
       EXPECT_NEAR(e.x(), deg2rad(2.f), deg2rad(0.2f));
       EXPECT_NEAR(e.y(), deg2rad(-2.f), deg2rad(0.2f));
       break;
-    case 5:
-      EXPECT_NEAR(e.x(), deg2rad(3.f), deg2rad(0.2f));
-      break;
-    default:
-      break;
+    case 5: EXPECT_NEAR(e.x(), deg2rad(3.f), deg2rad(0.2f)); break;
+    default: break;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllAttitudeStrategies, StrategyTest, ::testing::Range(0, 6));
 
 // Minimum-tilt (paper section 3) holding position against a steady wind force, with the paper's
-// constant lateral limit FA_LAT_MAX = 0.12 (16.44 N, within what the airframe has in every direction):
+// constant lateral limit FA_LAT_MAX = 0.12 (16.44 N, within what the airframe has in every
+// direction):
 // - 8 N of wind fits the limit: zero tilt, the lateral thrust does it all;
 // - 30 N does not: the tilt is lambda = chi - mu with chi = atan(30 / 72.83) = 22.39 deg (the tilt
 //   full-tilt flies in the same wind) and mu = asin(16.44 / |F|), |F| = sqrt(30^2 + 72.83^2) =
@@ -351,8 +351,8 @@ TEST(FlightController, MinimumTiltTiltsOnlyForWhatLateralThrustCannotGive) {
   EXPECT_EQ(full.violations, 0);
 }
 
-// Switching FA_ATT_MODE and FA_THR_MODE in flight: taken up at the next update, the attitude setpoint
-// never steps faster than FA_SW_RATE, and the vehicle keeps its position.
+// Switching FA_ATT_MODE and FA_THR_MODE in flight: taken up at the next update, the attitude
+// setpoint never steps faster than FA_SW_RATE, and the vehicle keeps its position.
 TEST(FlightController, StrategySwitchInFlightIsBumpless) {
   Sim s;
   ASSERT_TRUE(s.init());
@@ -450,7 +450,8 @@ TEST(FlightController, InvalidSetpointAndState) {
   bad.position = Vec3(1.f, kNaN, -2.f);  // x without y
   s.fc.setSetpoint(bad);
   bool flagged = false;
-  s.run(3.0, [&](const FlightControllerOutput& o) { flagged |= (o.flags & kFcSetpointInvalid) != 0; });
+  s.run(3.0,
+        [&](const FlightControllerOutput& o) { flagged |= (o.flags & kFcSetpointInvalid) != 0; });
   EXPECT_TRUE(flagged);
   EXPECT_LT(s.body.velocity.norm(), 0.05);
   VehicleState st = s.body.state();
@@ -470,7 +471,8 @@ TEST(FlightController, LateralLimitFromParameter) {
   ASSERT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, -1.f).ok);
   s.fc.update(1000, s.body.state());
   EXPECT_TRUE(s.fc.lateralLimit().isTable());
-  // Paper hexarotor: 0.254-0.294 of the weight at hover (docs/design.md, "Reference figures") = 0.135-0.156 normalized.
+  // Paper hexarotor: 0.254-0.294 of the weight at hover (docs/design.md, "Reference figures") =
+  // 0.135-0.156 normalized.
   const float at_hover = s.fc.lateralLimit().minOverDirections(0.5316f);
   EXPECT_GT(at_hover, 0.12f);
   EXPECT_LT(at_hover, 0.17f);
@@ -502,10 +504,10 @@ TEST(FlightController, UncontrolledYawKeepsTheHeading) {
   sp.position = Vec3(1.f, 0.5f, -3.f);  // yaw stays NaN
   s.fc.setSetpoint(sp);
   s.run(8.0);
-  const double yaw = std::atan2(2.0 * (s.body.attitude.w() * s.body.attitude.z() +
-                                       s.body.attitude.x() * s.body.attitude.y()),
-                                1.0 - 2.0 * (s.body.attitude.y() * s.body.attitude.y() +
-                                             s.body.attitude.z() * s.body.attitude.z()));
+  const double yaw = std::atan2(
+      2.0 * (s.body.attitude.w() * s.body.attitude.z() + s.body.attitude.x() * s.body.attitude.y()),
+      1.0 - 2.0 * (s.body.attitude.y() * s.body.attitude.y() +
+                   s.body.attitude.z() * s.body.attitude.z()));
   EXPECT_NEAR(yaw, 1.0, 0.05);
   EXPECT_LT(s.error(sp.position).norm(), 0.1);
 }

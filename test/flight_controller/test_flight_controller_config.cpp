@@ -54,8 +54,8 @@ TEST(FlightControllerConfig, ARefusalNamesTheParameter) {
   };
   // Each value lies within its own table range; the combination with the defaults is refused.
   const Case cases[] = {
-      {ParamId::MPC_THR_HOVER, 0.1f, "MPC_THR_HOVER"},   // below MPC_THR_MIN 0.12
-      {ParamId::MPC_THR_MIN, 0.5f, "MPC_THR_HOVER"},     // not below the hover thrust 0.5
+      {ParamId::MPC_THR_HOVER, 0.1f, "MPC_THR_HOVER"},  // below MPC_THR_MIN 0.12
+      {ParamId::MPC_THR_MIN, 0.5f, "MPC_THR_HOVER"},    // not below the hover thrust 0.5
       {ParamId::MPC_XY_VEL_P_ACC, 0.f, "MPC_XY_VEL_P_ACC"},
   };
   for (const Case& k : cases) {

@@ -84,8 +84,8 @@ TEST(FlightControllerHeap, MallocCounterSeesEveryEntryPoint) {
   EXPECT_EQ(count.count(), 1u);
 }
 
-// The guard is live: a dynamic-size Eigen matrix built where the heap is forbidden stops the program
-// with Eigen's message; where the heap is allowed it is fine.
+// The guard is live: a dynamic-size Eigen matrix built where the heap is forbidden stops the
+// program with Eigen's message; where the heap is allowed it is fine.
 TEST(FlightControllerHeapDeathTest, EigenGuardStopsAHeapMatrix) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(
@@ -145,7 +145,7 @@ TEST(FlightControllerHeap, NoAllocationAfterInit) {
     news = count.count();
     mallocs = count.mallocCount();
   }
-  EXPECT_TRUE(strategy_switched);  // the in-flight change was taken up
+  EXPECT_TRUE(strategy_switched);                 // the in-flight change was taken up
   EXPECT_EQ(fc->state(), FlightState::Disarmed);  // landed and disarmed itself
   EXPECT_EQ(news, 0u) << "operator new calls in the control loop";
   if (test::mallocCountingAvailable()) {

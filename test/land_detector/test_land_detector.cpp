@@ -35,7 +35,7 @@ TEST(LandDetector, MotionOrHoverThrustRestartsTheCount) {
   for (int k = 0; k < 40; ++k) ASSERT_FALSE(d.update(0.02f, Vec3::Zero(), -0.2f));
   EXPECT_FALSE(d.update(0.02f, Vec3(0.4f, 0.f, 0.f), -0.2f));  // sliding
   for (int k = 0; k < 40; ++k) ASSERT_FALSE(d.update(0.02f, Vec3::Zero(), -0.2f));
-  EXPECT_FALSE(d.update(0.02f, Vec3::Zero(), -0.31f));  // 62 % of hover: still flying
+  EXPECT_FALSE(d.update(0.02f, Vec3::Zero(), -0.31f));         // 62 % of hover: still flying
   EXPECT_FALSE(d.update(0.02f, Vec3(kNaN, 0.f, 0.f), -0.2f));  // unknown velocity: not landed
   for (int k = 0; k < 49; ++k) ASSERT_FALSE(d.update(0.02f, Vec3::Zero(), -0.29f));
   d.update(0.02f, Vec3::Zero(), -0.29f);

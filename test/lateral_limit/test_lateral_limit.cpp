@@ -82,9 +82,9 @@ TEST(LateralThrustLimit, VectorDirectionMatchesAngleLookup) {
     const float n = 0.5f * (u(g) + 1.f);
     const float a = l.maxLateral(v, n);
     const float b = l.maxLateral(std::atan2(v.y(), v.x()), n);
-    // The ramp table climbs 0.01 per 5 deg cell (0.115 per rad) except in the last cell, (-5, 0) deg,
-    // where it falls back by 0.71 to the first entry: compare outside that cell, where 2e-5 of value
-    // is about 2e-4 rad of direction.
+    // The ramp table climbs 0.01 per 5 deg cell (0.115 per rad) except in the last cell, (-5, 0)
+    // deg, where it falls back by 0.71 to the first entry: compare outside that cell, where 2e-5 of
+    // value is about 2e-4 rad of direction.
     const float angle = std::atan2(v.y(), v.x());
     if (angle >= 0.f || angle < -deg2rad(5.f)) {
       ASSERT_NEAR(a, b, 2e-5f) << v.transpose();

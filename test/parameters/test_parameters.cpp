@@ -111,8 +111,8 @@ TEST(ParameterStore, IntegerParameters) {
   EXPECT_EQ(p.getInt(id), 2);
   EXPECT_FALSE(p.setInt(id, 6).ok);
   EXPECT_FALSE(p.setInt(id, -1).ok);
-  EXPECT_FALSE(p.set(id, 1.5f).ok);       // not integral
-  EXPECT_FALSE(p.setFloat(id, 1.f).ok);   // wrong type
+  EXPECT_FALSE(p.set(id, 1.5f).ok);      // not integral
+  EXPECT_FALSE(p.setFloat(id, 1.f).ok);  // wrong type
   EXPECT_FALSE(p.setInt(ParamId::MPC_XY_P, 1).ok);
   EXPECT_EQ(p.getInt(id), 2);
   EXPECT_TRUE(p.set(id, 3.f).ok);
@@ -170,7 +170,8 @@ TEST(ParameterStore, RandomSetsRespectBounds) {
       v = std::round(v);
     }
     const float before = p.getFloat(id);
-    const bool inside = v >= m.min && v <= m.max && (m.type == ParamType::FLOAT || v == std::trunc(v));
+    const bool inside =
+        v >= m.min && v <= m.max && (m.type == ParamType::FLOAT || v == std::trunc(v));
     const Result r = p.set(id, v);
     ASSERT_EQ(r.ok, inside) << m.name << " " << v;
     EXPECT_FLOAT_EQ(p.getFloat(id), inside ? v : before);

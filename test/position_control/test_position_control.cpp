@@ -79,14 +79,17 @@ TEST(ControlMath, LimitTiltRandom) {
 
 TEST(ControlMath, ConstrainXYHandCases) {
   // Sum within the limit: unchanged.
-  EXPECT_TRUE(control_math::constrainXY(Vec2(1.f, 0.f), Vec2(0.f, 1.f), 2.f).isApprox(Vec2(1.f, 1.f)));
+  EXPECT_TRUE(
+      control_math::constrainXY(Vec2(1.f, 0.f), Vec2(0.f, 1.f), 2.f).isApprox(Vec2(1.f, 1.f)));
   // v0 alone beyond the limit: v0 scaled, v1 dropped.
-  EXPECT_TRUE(control_math::constrainXY(Vec2(3.f, 4.f), Vec2(0.f, 1.f), 1.f).isApprox(Vec2(0.6f, 0.8f)));
+  EXPECT_TRUE(
+      control_math::constrainXY(Vec2(3.f, 4.f), Vec2(0.f, 1.f), 1.f).isApprox(Vec2(0.6f, 0.8f)));
   // v0 = (1, 0), v1 = (0, 2), max = sqrt(2): s = 0.5.
   EXPECT_TRUE(control_math::constrainXY(Vec2(1.f, 0.f), Vec2(0.f, 2.f), std::sqrt(2.f))
                   .isApprox(Vec2(1.f, 1.f), 1e-5f));
   // Zero v0: v1 scaled to the limit.
-  EXPECT_TRUE(control_math::constrainXY(Vec2::Zero(), Vec2(0.f, 5.f), 2.f).isApprox(Vec2(0.f, 2.f)));
+  EXPECT_TRUE(
+      control_math::constrainXY(Vec2::Zero(), Vec2(0.f, 5.f), 2.f).isApprox(Vec2(0.f, 2.f)));
 }
 
 TEST(ControlMath, ConstrainXYRandom) {
@@ -126,9 +129,12 @@ TEST_F(PositionControlTest, EveryNanCombination) {
     for (int c = 0; c < 9; ++c) {
       const bool given = (mask >> c) & 1;
       const float v = given ? 0.1f * static_cast<float>(c + 1) : kNaN;
-      if (c < 3) sp.position(c) = v;
-      else if (c < 6) sp.velocity(c - 3) = v;
-      else sp.acceleration(c - 6) = v;
+      if (c < 3)
+        sp.position(c) = v;
+      else if (c < 6)
+        sp.velocity(c - 3) = v;
+      else
+        sp.acceleration(c - 6) = v;
     }
     bool expected = true;
     for (int axis = 0; axis < 3; ++axis) {
@@ -154,9 +160,12 @@ TEST_F(PositionControlTest, NanStateRejected) {
   for (int c = 0; c < 9; ++c) {
     PositionControl p;
     PositionControlStates s;
-    if (c < 3) s.position(c) = kNaN;
-    else if (c < 6) s.velocity(c - 3) = kNaN;
-    else s.acceleration(c - 6) = kNaN;
+    if (c < 3)
+      s.position(c) = kNaN;
+    else if (c < 6)
+      s.velocity(c - 3) = kNaN;
+    else
+      s.acceleration(c - 6) = kNaN;
     p.setState(s);
     p.setInputSetpoint(positionSetpoint(Vec3(1.f, 2.f, -3.f)));
     EXPECT_FALSE(p.update(kDt)) << c;
@@ -185,7 +194,8 @@ TEST_F(PositionControlTest, InvalidUpdateKeepsPreviousThrust) {
 }
 
 TEST_F(PositionControlTest, Signs) {
-  // Setpoint to the north-east and above (NED: z negative): thrust leans north-east, more than hover.
+  // Setpoint to the north-east and above (NED: z negative): thrust leans north-east, more than
+  // hover.
   ASSERT_TRUE(run(positionSetpoint(Vec3(1.f, 1.f, -1.f))));
   EXPECT_GT(pc.thrustSetpoint().x(), 0.f);
   EXPECT_GT(pc.thrustSetpoint().y(), 0.f);
@@ -451,14 +461,15 @@ TEST(PositionControlFailsafe, StopsOrBalancesGravityPerAxis) {
   EXPECT_TRUE(fs.position.hasNaN());
   EXPECT_FLOAT_EQ(fs.yaw, 0.4f);
   fs = failsafeSetpoint(Vec3(kNaN, 2.f, kNaN), 0.f);  // one horizontal axis unknown: both by accel
-  EXPECT_TRUE(std::isnan(fs.velocity.x()) && std::isnan(fs.velocity.y()) && std::isnan(fs.velocity.z()));
+  EXPECT_TRUE(std::isnan(fs.velocity.x()) && std::isnan(fs.velocity.y()) &&
+              std::isnan(fs.velocity.z()));
   EXPECT_EQ(fs.acceleration, Vec3::Zero());
   PositionControl pc;
   PositionControlStates s;
   s.velocity = Vec3(kNaN, kNaN, kNaN);
   pc.setState(s);
   pc.setInputSetpoint(failsafeSetpoint(s.velocity, 0.f));
-  ASSERT_TRUE(pc.update(0.02f));  // flyable without any estimate
+  ASSERT_TRUE(pc.update(0.02f));                                     // flyable without any estimate
   EXPECT_TRUE(pc.thrustSetpoint().isApprox(Vec3(0.f, 0.f, -0.5f)));  // hover thrust
 }
 

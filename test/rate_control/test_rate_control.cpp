@@ -28,8 +28,8 @@ TEST(RateControl, IntegratorLimitHolds) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> d(-3.f, 3.f);
   for (int k = 0; k < 20000; ++k) {
-    rc.update(Vec3::Zero(), Vec3(d(rng), d(rng), d(rng)) + Vec3(1.f, -1.f, 1.f), Vec3::Zero(), 0.01f,
-              false);
+    rc.update(Vec3::Zero(), Vec3(d(rng), d(rng), d(rng)) + Vec3(1.f, -1.f, 1.f), Vec3::Zero(),
+              0.01f, false);
     EXPECT_LE(std::fabs(rc.integral().x()), 0.1f);
     EXPECT_LE(std::fabs(rc.integral().y()), 0.2f);
     EXPECT_LE(std::fabs(rc.integral().z()), 0.3f);
@@ -92,12 +92,13 @@ TEST(RateControl, SettersRefuseBadValues) {
   EXPECT_FALSE(rc.setIntegratorLimit(Vec3(-1.f, 0.f, 0.f)).ok);
   EXPECT_FALSE(rc.setFeedForwardGain(Vec3(INFINITY, 0.f, 0.f)).ok);
   // Default gains still in force.
-  EXPECT_NEAR(rc.update(Vec3::Zero(), Vec3(1.f, 1.f, 1.f), Vec3::Zero(), 0.f, false).z(), 0.2f, 1e-6f);
+  EXPECT_NEAR(rc.update(Vec3::Zero(), Vec3(1.f, 1.f, 1.f), Vec3::Zero(), 0.f, false).z(), 0.2f,
+              1e-6f);
 }
 
-// Rate step on the paper hexarotor's rigid body (inertia diag(0.167, 0.167, 0.288) kg m^2; normalized
-// torque 1 = 158.2 N * 0.4 m) with a constant disturbance torque: the rates converge to the setpoint,
-// the integrator removes the steady error.
+// Rate step on the paper hexarotor's rigid body (inertia diag(0.167, 0.167, 0.288) kg m^2;
+// normalized torque 1 = 158.2 N * 0.4 m) with a constant disturbance torque: the rates converge to
+// the setpoint, the integrator removes the steady error.
 TEST(RateControl, ClosedLoopStepWithDisturbance) {
   const Vec3 inertia(0.16729f, 0.16729f, 0.28793f);
   const float torque_unit = 6.f * 26.365f * 0.4f;  // N m per unit normalized torque
@@ -108,8 +109,8 @@ TEST(RateControl, ClosedLoopStepWithDisturbance) {
   const Vec3 sp(1.f, -0.5f, 0.3f);
   const float dt = 0.001f;
   // The D term acts on the angular acceleration low-pass filtered at 30 Hz, as PX4 does (its D gain
-  // on this airframe exceeds the inertia in normalized units, so the raw one-step-old value would be
-  // unstable).
+  // on this airframe exceeds the inertia in normalized units, so the raw one-step-old value would
+  // be unstable).
   const float alpha = dt / (dt + 1.f / (2.f * kPi * 30.f));
   Vec3 w_dot_f = Vec3::Zero();
   for (int k = 0; k < 20000; ++k) {  // 20 s

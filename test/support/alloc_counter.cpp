@@ -34,7 +34,8 @@ void noteMalloc() {
 #if defined(FULLACT_TEST_ASAN)
 // Under AddressSanitizer the sanitizer owns malloc (replacing it here would bypass its checks and
 // mix allocators), so the C allocator is counted through the hook it calls on every allocation.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
+                                                                  std::size_t),
                                                          void (*)(const volatile void*));
 namespace {
 void mallocHook(const volatile void*, std::size_t) { noteMalloc(); }

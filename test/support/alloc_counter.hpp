@@ -22,8 +22,8 @@ class ScopedAllocationCount {
   ~ScopedAllocationCount();
   ScopedAllocationCount(const ScopedAllocationCount&) = delete;
   ScopedAllocationCount& operator=(const ScopedAllocationCount&) = delete;
-  std::size_t count() const;         // operator new calls in this scope
-  std::size_t mallocCount() const;   // C allocator blocks in this scope
+  std::size_t count() const;        // operator new calls in this scope
+  std::size_t mallocCount() const;  // C allocator blocks in this scope
 
  private:
   std::size_t start_;

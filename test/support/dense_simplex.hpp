@@ -1,10 +1,11 @@
 // A dense textbook simplex, the tests' oracle for linear programs: minimize c.x subject to
 // T x = rhs, x >= 0, with Bland's rule throughout and the reduced costs recomputed from the tableau
 // at every step. It starts from a feasible basis given row by row (each row names its basic column,
-// e.g. its own slack, and is divided by that column's coefficient), and rows may be appended after a
-// solve, expressed in the current basis (how an earlier objective is held at its optimum while the
-// next one is minimized). Independent of the library's bounded-variable lexicographic simplex: bounds
-// are explicit rows, every objective is a separate solve, and nothing is fixed by reduced costs.
+// e.g. its own slack, and is divided by that column's coefficient), and rows may be appended after
+// a solve, expressed in the current basis (how an earlier objective is held at its optimum while
+// the next one is minimized). Independent of the library's bounded-variable lexicographic simplex:
+// bounds are explicit rows, every objective is a separate solve, and nothing is fixed by reduced
+// costs.
 //
 // Right-hand sides within kZero of 0 are set to 0 after each pivot, so that degenerate steps tie
 // exactly and Bland's rule keeps its guarantee against cycling (round-off alone made it cycle on
@@ -22,9 +23,9 @@ template <typename Real>
 struct DenseSimplexTolerances;
 template <>
 struct DenseSimplexTolerances<double> {
-  static constexpr double cost = 1e-10;      // entering: reduced cost below -cost
-  static constexpr double pivot = 1e-12;     // least usable pivot
-  static constexpr double zero = 1e-14;      // a right-hand side this small is 0
+  static constexpr double cost = 1e-10;       // entering: reduced cost below -cost
+  static constexpr double pivot = 1e-12;      // least usable pivot
+  static constexpr double zero = 1e-14;       // a right-hand side this small is 0
   static constexpr double infeasible = 1e-9;  // an appended row may start this far below 0
 };
 template <>

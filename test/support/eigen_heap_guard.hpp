@@ -1,6 +1,6 @@
 // Force-included (-include) first into every source of a test build made with
-// EIGEN_RUNTIME_NO_MALLOC. Eigen's assertions, its heap guard among them, then stop the program with
-// a message here instead of through assert(), which a release build compiles out.
+// EIGEN_RUNTIME_NO_MALLOC. Eigen's assertions, its heap guard among them, then stop the program
+// with a message here instead of through assert(), which a release build compiles out.
 #pragma once
 
 namespace fullact::test {

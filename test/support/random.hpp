@@ -16,7 +16,8 @@ class Rng {
   Quat quat() {
     const float u1 = uniform(0.f, 1.f), u2 = uniform(0.f, 2.f * kPi), u3 = uniform(0.f, 2.f * kPi);
     const float a = std::sqrt(1.f - u1), b = std::sqrt(u1);
-    return Quat(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)).normalized();
+    return Quat(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3))
+        .normalized();
   }
   // A desired thrust as a position controller makes it: upward with a horizontal part.
   Vec3 thrustDemand(float max_horizontal = 0.6f) {

@@ -1,5 +1,5 @@
-// Takeoff: the climb-rate ramp from the gravity-cancelling descent rate to MPC_TKO_SPEED, the hold of
-// the start point's horizontal position and yaw, arrival, and refusals.
+// Takeoff: the climb-rate ramp from the gravity-cancelling descent rate to MPC_TKO_SPEED, the hold
+// of the start point's horizontal position and yaw, arrival, and refusals.
 #include <gtest/gtest.h>
 
 #include "fullact/takeoff/Takeoff.hpp"
@@ -22,7 +22,8 @@ TEST(Takeoff, RampsClimbRateLinearlyAndHoldsTheStartPoint) {
   ASSERT_TRUE(t.setParams(params(1.5f, 3.f, 2.5f, 2.45f)));
   ASSERT_TRUE(t.start(Vec3(1.f, -2.f, 0.f), 0.7f));
   EXPECT_FLOAT_EQ(t.target().z(), -2.5f);
-  // After 1.5 s of 0.02 s steps the ramp is half way: v = 2.45 + (-1.5 - 2.45) / 2 = 0.475 m/s down.
+  // After 1.5 s of 0.02 s steps the ramp is half way: v = 2.45 + (-1.5 - 2.45) / 2 = 0.475 m/s
+  // down.
   TrajectorySetpoint sp;
   for (int k = 0; k < 75; ++k) sp = t.update(0.02f, Vec3(1.f, -2.f, 0.f));
   EXPECT_NEAR(sp.velocity.z(), 0.475f, 1e-4f);

@@ -74,15 +74,15 @@ TEST(ThrustSetpointWorked, Method1RolledUsesVerticalShareFirst) {
   const ThrustSetpoint out = ThrustSetpointGenerator::compute(
       withStrategy(ThrustStrategy::KeepVertical), Vec3(0.f, 0.8f, -0.5f), q, &lim);
   const float s = 0.55f / (0.8f * std::cos(phi));
-  expectVecNear(out.thrust_body,
-                Vec3(0.f, 0.3f, -0.5f * std::cos(phi) - 0.8f * s * std::sin(phi)), 1e-5f);
+  expectVecNear(out.thrust_body, Vec3(0.f, 0.3f, -0.5f * std::cos(phi) - 0.8f * s * std::sin(phi)),
+                1e-5f);
   expectVecNear(q * out.thrust_body, Vec3(0.f, 0.8f * s, -0.5f), 1e-5f);  // vertical kept
   EXPECT_FALSE(out.flags & kThrBaselineInfeasible);
 }
 
 TEST(ThrustSetpointWorked, Method1HorizontalCanRescueAnInfeasibleVerticalShare) {
-  // Limit 0.2 is below the vertical share 0.25, yet an East demand of 2 brings the lateral part back
-  // inside for s in [0.0289, 0.2598]: the largest such s keeps the vertical thrust.
+  // Limit 0.2 is below the vertical share 0.25, yet an East demand of 2 brings the lateral part
+  // back inside for s in [0.0289, 0.2598]: the largest such s keeps the vertical thrust.
   const float phi = deg2rad(30.f);
   const LateralThrustLimit lim = constantLimit(0.2f);
   const Quat q = quatFromEuler(phi, 0.f, 0.f);
@@ -96,9 +96,9 @@ TEST(ThrustSetpointWorked, Method1HorizontalCanRescueAnInfeasibleVerticalShare) 
 
 TEST(ThrustSetpointWorked, Method2ScalesAccelerationAroundHover) {
   const LateralThrustLimit lim = constantLimit(0.25f);
-  const ThrustSetpoint out = ThrustSetpointGenerator::compute(
-      withStrategy(ThrustStrategy::KeepDirection, 0.5f), Vec3(0.3f, 0.4f, -0.7f), Quat::Identity(),
-      &lim);
+  const ThrustSetpoint out =
+      ThrustSetpointGenerator::compute(withStrategy(ThrustStrategy::KeepDirection, 0.5f),
+                                       Vec3(0.3f, 0.4f, -0.7f), Quat::Identity(), &lim);
   expectVecNear(out.thrust_body, Vec3(0.15f, 0.2f, -0.6f), 1e-6f);
   EXPECT_TRUE(out.flags & kThrLateralBounded);
 }
@@ -107,9 +107,9 @@ TEST(ThrustSetpointWorked, Method2BelowHoverKeepsDirectionToo) {
   // Demand below hover (descending while pushing sideways): the hover baseline is kept, so the
   // result has more upward thrust than asked, and the acceleration direction is unchanged.
   const LateralThrustLimit lim = constantLimit(0.2f);
-  const ThrustSetpoint out = ThrustSetpointGenerator::compute(
-      withStrategy(ThrustStrategy::KeepDirection, 0.5f), Vec3(0.4f, 0.f, -0.3f), Quat::Identity(),
-      &lim);
+  const ThrustSetpoint out =
+      ThrustSetpointGenerator::compute(withStrategy(ThrustStrategy::KeepDirection, 0.5f),
+                                       Vec3(0.4f, 0.f, -0.3f), Quat::Identity(), &lim);
   expectVecNear(out.thrust_body, Vec3(0.2f, 0.f, -0.4f), 1e-6f);
 }
 
@@ -124,8 +124,8 @@ TEST(ThrustSetpointWorked, MinimumTiltBodyThrustHasTheRightSign) {
   AttitudeSetpointInput in;
   in.thrust_ned = f;
   const Quat q = AttitudeSetpointGenerator::target(ap, in, &lim);
-  for (auto s : {ThrustStrategy::RotateOnly, ThrustStrategy::KeepVertical,
-                 ThrustStrategy::KeepDirection}) {
+  for (auto s :
+       {ThrustStrategy::RotateOnly, ThrustStrategy::KeepVertical, ThrustStrategy::KeepDirection}) {
     const ThrustSetpoint out = ThrustSetpointGenerator::compute(withStrategy(s), f, q, &lim);
     expectVecNear(out.thrust_body, Vec3(0.05f, 0.f, -std::sqrt(f.squaredNorm() - 0.0025f)), 1e-5f);
     expectVecNear(q * out.thrust_body, f, 1e-5f);
@@ -180,8 +180,8 @@ TEST(ThrustSetpointProperties, Method1BoundsLateralAndKeepsVertical) {
     const float l_max = rng.uniform(0.05f, 0.3f);
     const LateralThrustLimit lim = constantLimit(l_max);
     const Vec3 f = rng.thrustDemand(1.f);
-    const Quat q = quatFromEuler(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f),
-                                 rng.uniform(-kPi, kPi));
+    const Quat q =
+        quatFromEuler(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f), rng.uniform(-kPi, kPi));
     const ThrustSetpoint out =
         ThrustSetpointGenerator::compute(withStrategy(ThrustStrategy::KeepVertical), f, q, &lim);
     ASSERT_TRUE(isFinite(out.thrust_body));
@@ -209,8 +209,8 @@ TEST(ThrustSetpointProperties, Method2BoundsLateralAndKeepsAccelerationDirection
     const float hover = rng.uniform(0.3f, 0.7f);
     const LateralThrustLimit lim = constantLimit(l_max);
     const Vec3 f = rng.thrustDemand(1.f);
-    const Quat q = quatFromEuler(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f),
-                                 rng.uniform(-kPi, kPi));
+    const Quat q =
+        quatFromEuler(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f), rng.uniform(-kPi, kPi));
     const ThrustSetpoint out = ThrustSetpointGenerator::compute(
         withStrategy(ThrustStrategy::KeepDirection, hover), f, q, &lim);
     ASSERT_TRUE(isFinite(out.thrust_body));
@@ -231,8 +231,8 @@ TEST(ThrustSetpointProperties, TableLimitIsRespectedInItsDirection) {
   for (int t = 1; t < kThrustStrategyCount; ++t) {
     for (int i = 0; i < kRandomCases; ++i) {
       const Vec3 f = rng.thrustDemand(0.8f);
-      const Quat q = quatFromEuler(rng.uniform(-0.2f, 0.2f), rng.uniform(-0.2f, 0.2f),
-                                   rng.uniform(-kPi, kPi));
+      const Quat q =
+          quatFromEuler(rng.uniform(-0.2f, 0.2f), rng.uniform(-0.2f, 0.2f), rng.uniform(-kPi, kPi));
       const ThrustSetpoint out = ThrustSetpointGenerator::compute(
           withStrategy(static_cast<ThrustStrategy>(t)), f, q, &lim);
       const Vec3& b = out.thrust_body;

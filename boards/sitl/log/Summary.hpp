@@ -29,8 +29,9 @@ class Summary {
   // after the standard ones (e.g. scenario name, seed, strategy).
   nlohmann::ordered_json toJson(
       const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
-  [[nodiscard]] bool writeFile(const std::string& path, std::string& error,
-                 const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
+  [[nodiscard]] bool writeFile(
+      const std::string& path, std::string& error,
+      const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
 
   // Accessors for tests and the runner's pass/fail checks.
   double maxTiltDeg() const { return max_tilt_deg_; }

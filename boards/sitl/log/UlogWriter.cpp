@@ -44,30 +44,18 @@ bool validName(const std::string& s) {
 
 const char* ulogTypeName(UlogType type) {
   switch (type) {
-    case UlogType::Int8:
-      return "int8_t";
-    case UlogType::UInt8:
-      return "uint8_t";
-    case UlogType::Int16:
-      return "int16_t";
-    case UlogType::UInt16:
-      return "uint16_t";
-    case UlogType::Int32:
-      return "int32_t";
-    case UlogType::UInt32:
-      return "uint32_t";
-    case UlogType::Int64:
-      return "int64_t";
-    case UlogType::UInt64:
-      return "uint64_t";
-    case UlogType::Float:
-      return "float";
-    case UlogType::Double:
-      return "double";
-    case UlogType::Bool:
-      return "bool";
-    case UlogType::Char:
-      return "char";
+    case UlogType::Int8: return "int8_t";
+    case UlogType::UInt8: return "uint8_t";
+    case UlogType::Int16: return "int16_t";
+    case UlogType::UInt16: return "uint16_t";
+    case UlogType::Int32: return "int32_t";
+    case UlogType::UInt32: return "uint32_t";
+    case UlogType::Int64: return "int64_t";
+    case UlogType::UInt64: return "uint64_t";
+    case UlogType::Float: return "float";
+    case UlogType::Double: return "double";
+    case UlogType::Bool: return "bool";
+    case UlogType::Char: return "char";
   }
   return "?";
 }
@@ -77,19 +65,15 @@ size_t ulogTypeSize(UlogType type) {
     case UlogType::Int8:
     case UlogType::UInt8:
     case UlogType::Bool:
-    case UlogType::Char:
-      return 1;
+    case UlogType::Char: return 1;
     case UlogType::Int16:
-    case UlogType::UInt16:
-      return 2;
+    case UlogType::UInt16: return 2;
     case UlogType::Int32:
     case UlogType::UInt32:
-    case UlogType::Float:
-      return 4;
+    case UlogType::Float: return 4;
     case UlogType::Int64:
     case UlogType::UInt64:
-    case UlogType::Double:
-      return 8;
+    case UlogType::Double: return 8;
   }
   return 0;
 }

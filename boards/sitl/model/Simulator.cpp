@@ -33,16 +33,17 @@ double commandedSpeed(const RotorDesc& r, double u) {
 }
 
 double yawOf(const Quatd& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-State addScaled(const State& s, double h, const Vec3d& dp, const Vec3d& dv, const Eigen::Vector4d& dq,
-                const Vec3d& dw) {
+State addScaled(const State& s, double h, const Vec3d& dp, const Vec3d& dv,
+                const Eigen::Vector4d& dq, const Vec3d& dw) {
   State r;
   r.position = s.position + h * dp;
   r.velocity = s.velocity + h * dv;
   r.attitude = Quatd(s.attitude.w() + h * dq(0), s.attitude.x() + h * dq(1),
-                    s.attitude.y() + h * dq(2), s.attitude.z() + h * dq(3));
+                     s.attitude.y() + h * dq(2), s.attitude.z() + h * dq(3));
   r.rates = s.rates + h * dw;
   return r;
 }
@@ -91,8 +92,8 @@ bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& en
     return false;
   }
   const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
-  const double inv_meff = 1.0 / vehicle.mass +
-                          vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+  const double inv_meff =
+      1.0 / vehicle.mass + vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
   for (size_t i = 0; i < env.walls.size(); ++i) {
     const Wall& w = env.walls[i];
     const std::string name = "wall " + std::to_string(i) + ": ";
@@ -123,7 +124,8 @@ bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& en
     const RotorFailure& f = env.failures[i];
     if (f.rotor < 0 || f.rotor >= static_cast<int>(vehicle.rotors.size()) || !finite(f.time) ||
         !finite(f.efficiency) || f.efficiency < 0.0 || f.efficiency > 1.0) {
-      why = "failure " + std::to_string(i) + ": needs an existing rotor, finite time, efficiency in [0, 1]";
+      why = "failure " + std::to_string(i) +
+            ": needs an existing rotor, finite time, efficiency in [0, 1]";
       return false;
     }
   }

@@ -90,7 +90,7 @@ Vec3d tiltedArmAxis(double arm_angle, double tilt) {
   // Rodrigues' rotation of (0, 0, -1) about the horizontal arm direction k: the k (k . v) term
   // vanishes, leaving v cos + (k x v) sin with k x v = (-sin arm, cos arm, 0).
   return Vec3d(-std::sin(arm_angle) * std::sin(tilt), std::cos(arm_angle) * std::sin(tilt),
-              -std::cos(tilt));
+               -std::cos(tilt));
 }
 
 VehicleDesc paperHexarotor() {

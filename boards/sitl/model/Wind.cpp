@@ -7,7 +7,8 @@
 
 namespace fullact::sim {
 
-// ---- random numbers -------------------------------------------------------------------------------
+// ---- random numbers
+// -------------------------------------------------------------------------------
 
 double GaussianRng::uniformOpen() {
   // 53 random bits mapped to the midpoints of 2^53 equal cells: strictly inside (0, 1).
@@ -33,7 +34,8 @@ uint64_t deriveSeed(uint64_t seed, uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-// ---- Dryden turbulence ------------------------------------------------------------------------------
+// ---- Dryden turbulence
+// ------------------------------------------------------------------------------
 
 DrydenTurbulence DrydenTurbulence::lowAltitude(double height, double wind20) {
   const double h_m = std::clamp(height, 3.0, 300.0);
@@ -101,7 +103,8 @@ Wind::Wind(const WindDesc& desc, double dt, uint64_t seed) : desc_(desc), rng_(s
       Eigen::Matrix2d a;
       a << 0.0, 1.0, -1.0 / (tc * tc), -2.0 / tc;
       f->c << gain / (tc * tc), gain * std::sqrt(3.0) / tc;
-      // Van Loan: exp([[-A, G G^T], [0, A^T]] dt) gives the discrete transition and noise covariance.
+      // Van Loan: exp([[-A, G G^T], [0, A^T]] dt) gives the discrete transition and noise
+      // covariance.
       Mat4 m = Mat4::Zero();
       m.topLeftCorner<2, 2>() = -a * dt;
       m(1, 3) = dt;  // G G^T = diag(0, 1)

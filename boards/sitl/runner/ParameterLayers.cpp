@@ -89,8 +89,8 @@ bool layerParameters(const Scenario& sc, const ScenarioVariant* variant,
   if (variant != nullptr) {
     for (const auto& p : variant->parameters) {
       if (!setParameter(store, p.name, p.value, refused)) {
-        why = sc.path + ":" + std::to_string(p.line) + ": variant " + variant->label + ": " +
-              refused;
+        why =
+            sc.path + ":" + std::to_string(p.line) + ": variant " + variant->label + ": " + refused;
         return false;
       }
     }

@@ -67,9 +67,8 @@ bool RunWriter::parameterChanged(const ParameterStore& store, const std::string&
 }
 
 bool RunWriter::waypointReached(size_t index, uint64_t time_us, std::string& why) {
-  return !writing_ ||
-         log_.message(UlogLevel::Info, time_us, "waypoint " + std::to_string(index) + " reached",
-                      why);
+  return !writing_ || log_.message(UlogLevel::Info, time_us,
+                                   "waypoint " + std::to_string(index) + " reached", why);
 }
 
 bool RunWriter::write(const LogSample& sample, std::string& why) {

@@ -21,8 +21,8 @@ struct SequencerStep {
   size_t changes_begin{0};
   size_t changes_end{0};
   const ScenarioWaypoint* activated{nullptr};  // became the active waypoint: fly to it now
-  int reached{-1};    // index of the waypoint reached at this update, -1 for none
-  bool land{false};   // the last waypoint is done and the scenario lands at the end: land now
+  int reached{-1};   // index of the waypoint reached at this update, -1 for none
+  bool land{false};  // the last waypoint is done and the scenario lands at the end: land now
 };
 
 class Sequencer {

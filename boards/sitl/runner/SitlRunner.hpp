@@ -21,7 +21,7 @@
 namespace fullact::sitl {
 
 struct RunOptions : SetupOptions {
-  std::string out_dir;  // created if missing; empty: no files written (tests)
+  std::string out_dir;   // created if missing; empty: no files written (tests)
   bool realtime{false};  // pace simulated time to the wall clock
   bool progress{false};  // progress lines on stderr for long runs
   // Called with every logged sample (closed-loop tests assert on the time series).
@@ -32,7 +32,7 @@ struct RunResult {
   bool ok{false};
   std::string error;  // why the run could not start or was aborted
   Summary summary;
-  std::string label;  // variant label, "" for the plain scenario
+  std::string label;               // variant label, "" for the plain scenario
   std::vector<std::string> files;  // what was written
 };
 

@@ -13,8 +13,7 @@ sim::Vec3d toVec(const ScenarioVec3& a) { return sim::Vec3d(a[0], a[1], a[2]); }
 
 }  // namespace
 
-bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env,
-                   std::string& why) {
+bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env, std::string& why) {
   sim::EnvironmentDesc e;
   e.seed = seed;
   e.wind.steady = toVec(sc.wind.steady_mps);
@@ -64,8 +63,8 @@ VehicleState estimateOf(const sim::State& s) {
   return v;
 }
 
-bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant,
-                        const SetupOptions& opt, std::string& why) {
+bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant, const SetupOptions& opt,
+                        std::string& why) {
   if (!layerParameters(sc, variant, opt.default_airframe, opt.overrides, store_, airframe_, why)) {
     return false;
   }
@@ -91,8 +90,7 @@ bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant,
   sim::State start;
   start.position = toVec(sc.initial_position);
   start.velocity = toVec(sc.initial_velocity);
-  start.attitude =
-      sim::Quatd(Eigen::AngleAxisd(degToRad(sc.initial_yaw_deg), sim::Vec3d::UnitZ()));
+  start.attitude = sim::Quatd(Eigen::AngleAxisd(degToRad(sc.initial_yaw_deg), sim::Vec3d::UnitZ()));
   sim_.setState(start);
   return true;
 }

@@ -22,15 +22,15 @@ static_assert(sim::kMaxRotors == fullact::kMaxRotors,
               "the SITL model and the controller must agree on the rotor count limit");
 
 struct SetupOptions {
-  std::string default_airframe;   // used when the scenario names none
-  ParameterOverrides overrides;   // --set NAME=VALUE, applied after the airframe, scenario, variant
-  std::optional<uint64_t> seed;   // replaces the scenario's seed
+  std::string default_airframe;  // used when the scenario names none
+  ParameterOverrides overrides;  // --set NAME=VALUE, applied after the airframe, scenario, variant
+  std::optional<uint64_t> seed;  // replaces the scenario's seed
 };
 
 // The model's environment for a scenario (wind, walls, injected wrenches, rotor failures, sensor
 // noise) with `seed`; false with `why` for what the model cannot represent.
-[[nodiscard]] bool environmentOf(const Scenario& scenario, uint64_t seed,
-                                 sim::EnvironmentDesc& env, std::string& why);
+[[nodiscard]] bool environmentOf(const Scenario& scenario, uint64_t seed, sim::EnvironmentDesc& env,
+                                 std::string& why);
 
 // The controller's state estimate from a simulator state (float, as the firmware gets it).
 VehicleState estimateOf(const sim::State& state);

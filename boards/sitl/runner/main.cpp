@@ -1,7 +1,7 @@
 // fullact_sitl: flies a scenario against the rigid-body model, lockstep, and writes flight.csv,
-// flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default strategy.
-// Exit status: 0 every run flown, 1 a run failed (setup refused or aborted), 2 bad input (command
-// line, scenario file, --set) before anything flew.
+// flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default
+// strategy. Exit status: 0 every run flown, 1 a run failed (setup refused or aborted), 2 bad input
+// (command line, scenario file, --set) before anything flew.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -97,11 +97,12 @@ int main(int argc, char** argv) {
       continue;
     }
     const Summary& s = r.summary;
-    std::printf("%s%s: max tilt %.2f deg, max |roll| %.2f deg, max |pitch| %.2f deg, rms pos err "
-                "%.3f m, %.1f s simulated in %.2f s -> %s\n",
-                sc.name.c_str(), r.label.empty() ? "" : (" [" + r.label + "]").c_str(),
-                s.maxTiltDeg(), s.maxAbsRollDeg(), s.maxAbsPitchDeg(), s.rmsPosErr(), s.simTimeS(),
-                s.toJson()["wall_time_s"].get<double>(), opt.out_dir.c_str());
+    std::printf(
+        "%s%s: max tilt %.2f deg, max |roll| %.2f deg, max |pitch| %.2f deg, rms pos err "
+        "%.3f m, %.1f s simulated in %.2f s -> %s\n",
+        sc.name.c_str(), r.label.empty() ? "" : (" [" + r.label + "]").c_str(), s.maxTiltDeg(),
+        s.maxAbsRollDeg(), s.maxAbsPitchDeg(), s.rmsPosErr(), s.simTimeS(),
+        s.toJson()["wall_time_s"].get<double>(), opt.out_dir.c_str());
   }
   return failures == 0 ? 0 : 1;
 }

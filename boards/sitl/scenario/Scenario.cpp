@@ -196,9 +196,9 @@ class Reader {
     const std::string key = join(s.at, name);
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-      return fail(n, key,
-                  "must be a whole number" +
-                      (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
+      return fail(
+          n, key,
+          "must be a whole number" + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
     }
     const auto lo = static_cast<long long>(k->lo);
     const auto hi = static_cast<long long>(k->hi);
@@ -350,8 +350,8 @@ bool readPoint(Reader& r, const YAML::Node& at, const std::string& key, Scenario
     wp.has_attitude = true;
     if (!r.number(at[4], index(key, 4) + " (roll_deg)", schemaKey("waypoints.points[]#roll_deg"),
                   wp.roll_deg) ||
-        !r.number(at[5], index(key, 5) + " (pitch_deg)",
-                  schemaKey("waypoints.points[]#pitch_deg"), wp.pitch_deg)) {
+        !r.number(at[5], index(key, 5) + " (pitch_deg)", schemaKey("waypoints.points[]#pitch_deg"),
+                  wp.pitch_deg)) {
       return false;
     }
   }
@@ -505,8 +505,8 @@ bool readFailures(Reader& r, const YAML::Node& n, Scenario& sc) {
 bool readNoise(Reader& r, const YAML::Node& n, Scenario& sc) {
   ScenarioSensorNoise& noise = sc.sensor_noise;
   Section s;
-  return r.open(n, "sensor_noise", "sensor_noise", s) &&
-         r.get(s, "position_m", noise.position_m) && r.get(s, "velocity_mps", noise.velocity_mps) &&
+  return r.open(n, "sensor_noise", "sensor_noise", s) && r.get(s, "position_m", noise.position_m) &&
+         r.get(s, "velocity_mps", noise.velocity_mps) &&
          r.get(s, "attitude_deg", noise.attitude_deg) && r.get(s, "gyro_dps", noise.gyro_dps);
 }
 

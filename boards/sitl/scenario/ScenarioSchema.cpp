@@ -122,8 +122,7 @@ std::vector<ScenarioKey> buildTable() {
       shown(key("waypoints.points[].timeout_s", T::Number, "s", kNone, 0, kMaxTime,
                 "give up this point after this long (0: never)"),
             "`waypoints.timeout_s`"),
-      key("waypoints.points[]#x, y, z", T::Element, "m", kNone, -kMaxPos, kMaxPos,
-          "position, NED"),
+      key("waypoints.points[]#x, y, z", T::Element, "m", kNone, -kMaxPos, kMaxPos, "position, NED"),
       key("waypoints.points[]#yaw_deg", T::Element, "deg", kNone, -360, 360, "heading"),
       key("waypoints.points[]#roll_deg", T::Element, "deg", kNone, -90, 90,
           "roll of the attitude (6-element form)"),
@@ -149,10 +148,9 @@ std::vector<ScenarioKey> buildTable() {
               "Flat walls. A wall is the plane through `point` with unit normal `normal` pointing "
               "into free space; everything behind it is solid. Contact is a spring-damper on the "
               "penetration with Coulomb friction along the surface."),
-      required(key("walls[].point", T::Vec3, "m", 0, -kMaxPos, kMaxPos,
-                   "a point on the wall surface")),
-      ranged(required(key("walls[].normal", T::Vec3, "", 0, -1e6, 1e6,
-                          "normalized when loaded")),
+      required(
+          key("walls[].point", T::Vec3, "m", 0, -kMaxPos, kMaxPos, "a point on the wall surface")),
+      ranged(required(key("walls[].normal", T::Vec3, "", 0, -1e6, 1e6, "normalized when loaded")),
              "not zero, each within +-1e6"),
       openBelow(key("walls[].stiffness_npm", T::Number, "N/m", 2000, 0, 1e7,
                     "normal force per metre of penetration")),
@@ -163,8 +161,7 @@ std::vector<ScenarioKey> buildTable() {
       section("external_forces", T::List, "none", "below",
               "A constant force and torque applied at the centre of mass during the window."),
       key("external_forces[].start_s", T::Number, "s", 0, 0, kMaxTime, "start of the window"),
-      openBelow(key("external_forces[].duration_s", T::Number, "s", 1, 0, kMaxTime,
-                    "its length")),
+      openBelow(key("external_forces[].duration_s", T::Number, "s", 1, 0, kMaxTime, "its length")),
       key("external_forces[].force_n", T::Vec3, "N", 0, -1e4, 1e4, "force"),
       key("external_forces[].torque_nm", T::Vec3, "N m", 0, -1e3, 1e3, "torque"),
       [] {
@@ -179,8 +176,8 @@ std::vector<ScenarioKey> buildTable() {
               "dead rotor. The runner rejects a rotor index the airframe does not have."),
       required(key("failures[].rotor", T::Integer, "", 0, 0, kMaxRotors - 1,
                    "rotor index, 0-based as `CA_ROTORn`")),
-      ranged(required(key("failures[].time_s", T::Number, "s", 0, 0, kMaxTime,
-                          "when the rotor fails")),
+      ranged(required(
+                 key("failures[].time_s", T::Number, "s", 0, 0, kMaxTime, "when the rotor fails")),
              "[0, `duration_s`]"),
       key("failures[].efficiency", T::Number, "-", 0, 0, 1, "remaining thrust fraction"),
 
@@ -312,8 +309,8 @@ void renderSection(std::ostringstream& o, const std::string& heading, const char
     const std::string prefix = items + "#";
     for (const ScenarioKey& e : scenarioKeys()) {
       if (e.type == T::Element && std::string(e.path).rfind(prefix, 0) == 0) {
-        o << "| `" << scenarioKeyName(e.path) << "` | " << e.unit << " | "
-          << scenarioRangeText(e) << " | " << e.meaning << " |\n";
+        o << "| `" << scenarioKeyName(e.path) << "` | " << e.unit << " | " << scenarioRangeText(e)
+          << " | " << e.meaning << " |\n";
       }
     }
   }

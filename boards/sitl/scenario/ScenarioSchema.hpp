@@ -11,12 +11,12 @@
 namespace fullact::sitl {
 
 enum class ScenarioKeyType : uint8_t {
-  Mapping,   // keys below it: "<path>.<key>"
-  List,      // of mappings: item keys "<path>[].<key>"
+  Mapping,  // keys below it: "<path>.<key>"
+  List,     // of mappings: item keys "<path>[].<key>"
   String,
-  Path,      // a file name
-  Number,    // finite, within [lo, hi] ((lo, hi] when lo_open)
-  Integer,   // whole number within [lo, hi]
+  Path,     // a file name
+  Number,   // finite, within [lo, hi] ((lo, hi] when lo_open)
+  Integer,  // whole number within [lo, hi]
   Bool,
   Vec3,      // [x, y, z], each component within [lo, hi]
   Choice,    // one of the '|'-separated words of `choices`

@@ -28,8 +28,8 @@ class AttitudeControl {
   Result setProportionalGain(const Vec3& p, float yaw_weight);  // setParams, other values kept
   Result setRateLimit(const Vec3& rate_limit);
 
-  // qd: desired attitude (normalized internally; a non-finite or zero one is refused and the previous
-  // setpoint kept). yawspeed: feed-forward yaw rate about NED down [rad/s] (NaN = 0).
+  // qd: desired attitude (normalized internally; a non-finite or zero one is refused and the
+  // previous setpoint kept). yawspeed: feed-forward yaw rate about NED down [rad/s] (NaN = 0).
   Result setAttitudeSetpoint(const Quat& qd, float yawspeed_setpoint);
 
   // Body rate setpoint [rad/s] for the current attitude q (body -> NED). A non-finite q gives zero.

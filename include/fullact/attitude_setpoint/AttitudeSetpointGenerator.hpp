@@ -2,9 +2,9 @@
 //
 // From the desired thrust F_des^I (NED, gravity compensated, normalized), the desired yaw and the
 // current attitude, builds the attitude setpoint of the selected attitude strategy. Switching the
-// strategy or its parameters in flight is bumpless: the setpoint then rotates toward the new target at
-// most FA_SW_RATE, never steps. Invalid input never reaches the output: the last valid setpoint is
-// held (or level at the current yaw before the first valid input) and a flag says so.
+// strategy or its parameters in flight is bumpless: the setpoint then rotates toward the new target
+// at most FA_SW_RATE, never steps. Invalid input never reaches the output: the last valid setpoint
+// is held (or level at the current yaw before the first valid input) and a flag says so.
 #pragma once
 
 #include "fullact/common/math.hpp"
@@ -50,17 +50,17 @@ struct AttitudeSetpointInput {
 
 // Status bits.
 enum AttitudeSetpointFlags : uint16_t {
-  kAttInputInvalid = 1u << 0,      // non-finite input: output held
-  kAttTransition = 1u << 1,        // rotating toward a newly selected strategy / parameter set
-  kAttUnderactuated = 1u << 2,     // airframe cannot make lateral thrust: forced to full-tilt
-  kAttZeroThrust = 1u << 3,        // |F_des| ~ 0: level setpoint (PX4 behaviour)
+  kAttInputInvalid = 1u << 0,        // non-finite input: output held
+  kAttTransition = 1u << 1,          // rotating toward a newly selected strategy / parameter set
+  kAttUnderactuated = 1u << 2,       // airframe cannot make lateral thrust: forced to full-tilt
+  kAttZeroThrust = 1u << 3,          // |F_des| ~ 0: level setpoint (PX4 behaviour)
   kAttMinTiltLateralOnly = 1u << 4,  // minimum-tilt demand fits the lateral limit: zero tilt
 };
 
-// The status angles are computed on demand: logging runs slower than the attitude loop, and the five
-// inverse trigonometric functions they take would cost more than the strategy itself.
+// The status angles are computed on demand: logging runs slower than the attitude loop, and the
+// five inverse trigonometric functions they take would cost more than the strategy itself.
 struct AttitudeSetpoint {
-  Quat q{Quat::Identity()};  // attitude setpoint, body -> NED
+  Quat q{Quat::Identity()};                               // attitude setpoint, body -> NED
   AttitudeStrategy strategy{AttitudeStrategy::FullTilt};  // strategy in force
   uint16_t flags{0};
 

@@ -35,10 +35,10 @@ class Commander {
   Result setParams(const CommanderParams& params);  // refused: previous ones kept
   const CommanderParams& params() const { return params_; }
 
-  Result arm();       // Disarmed -> Armed
-  void disarm();      // any -> Disarmed
-  Result takeoff();   // Armed -> Takeoff
-  Result land();      // Takeoff / Flying -> Landing
+  Result arm();      // Disarmed -> Armed
+  void disarm();     // any -> Disarmed
+  Result takeoff();  // Armed -> Takeoff
+  Result land();     // Takeoff / Flying -> Landing
   // Armed -> Flying, holding `state`'s position and yaw (for flights that start in the air).
   Result startInAir(const VehicleState& state);
 

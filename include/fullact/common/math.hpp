@@ -58,7 +58,8 @@ inline float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi 
 // Yaw rotation about the down axis.
 inline Quat quatFromYaw(float yaw) { return Quat(Eigen::AngleAxisf(yaw, Vec3::UnitZ())); }
 
-// R = Rz(yaw) Ry(pitch) Rx(roll), the ZYX Euler convention used by PX4 (paper eq. for fixed attitude).
+// R = Rz(yaw) Ry(pitch) Rx(roll), the ZYX Euler convention used by PX4 (paper eq. for fixed
+// attitude).
 inline Quat quatFromEuler(float roll, float pitch, float yaw) {
   return Quat(Eigen::AngleAxisf(yaw, Vec3::UnitZ()) * Eigen::AngleAxisf(pitch, Vec3::UnitY()) *
               Eigen::AngleAxisf(roll, Vec3::UnitX()));
@@ -84,8 +85,8 @@ inline Vec3 eulerFromRotation(const Mat3& R) {
 }
 inline Vec3 eulerFromQuat(const Quat& q) { return eulerFromRotation(q.toRotationMatrix()); }
 
-// Tilt of an attitude: the angle between its body z axis and NED down, and the direction (from North
-// toward East) in which the thrust vector -z_B leans. Direction is 0 when there is no tilt.
+// Tilt of an attitude: the angle between its body z axis and NED down, and the direction (from
+// North toward East) in which the thrust vector -z_B leans. Direction is 0 when there is no tilt.
 struct Tilt {
   float angle{0.f};
   float direction{0.f};
@@ -108,8 +109,9 @@ inline float angleBetween(const Quat& a, const Quat& b) {
   return 2.f * std::atan2(d.vec().norm(), std::fabs(d.w()));
 }
 
-// Moves `from` toward `to` by at most `max_angle` (rad) along the shortest arc. Returns `to` when it is
-// within reach. Well defined for every pair of unit quaternions (no division by a vanishing sine).
+// Moves `from` toward `to` by at most `max_angle` (rad) along the shortest arc. Returns `to` when
+// it is within reach. Well defined for every pair of unit quaternions (no division by a vanishing
+// sine).
 inline Quat rotateToward(const Quat& from, const Quat& to, float max_angle) {
   Quat d = from.conjugate() * to;  // relative rotation, in the body of `from`
   if (d.w() < 0.f) {

@@ -2,17 +2,20 @@
 //
 // Methods (CA_METHOD):
 //   0 PseudoInverseClip       u = clip(B+ d): PX4's CA_METHOD 0.
-//   1 SequentialDesaturation  PX4's CA_METHOD 1 (airmode off): mix, then shift thrust z, roll, pitch,
-//                             yaw along their pseudo-inverse columns to unsaturate; lateral thrust is
-//                             mixed in and never desaturated.
-//   2 Prioritized (default)   exact prioritised allocation that keeps the direction of each priority
-//                             level: the pseudo-inverse when it fits the rotor limits, otherwise, level
-//                             by level (roll/pitch, then yaw, then thrust z, then lateral by default),
-//                             the largest scale s in [0, 1] such that the level achieves s times its
-//                             demand, without changing what the higher levels achieved. One
-//                             lexicographic LP (variables u and one s per level) solved by a bounded
-//                             simplex. The commands are then moved toward the pseudo-inverse of the
-//                             achieved wrench as far as the limits allow, which changes no achieved axis.
+//   1 SequentialDesaturation  PX4's CA_METHOD 1 (airmode off): mix, then shift thrust z, roll,
+//   pitch,
+//                             yaw along their pseudo-inverse columns to unsaturate; lateral thrust
+//                             is mixed in and never desaturated.
+//   2 Prioritized (default)   exact prioritised allocation that keeps the direction of each
+//   priority
+//                             level: the pseudo-inverse when it fits the rotor limits, otherwise,
+//                             level by level (roll/pitch, then yaw, then thrust z, then lateral by
+//                             default), the largest scale s in [0, 1] such that the level achieves
+//                             s times its demand, without changing what the higher levels achieved.
+//                             One lexicographic LP (variables u and one s per level) solved by a
+//                             bounded simplex. The commands are then moved toward the
+//                             pseudo-inverse of the achieved wrench as far as the limits allow,
+//                             which changes no achieved axis.
 // Real-time: fixed-size storage inside the object, no heap, at most kMaxPivots simplex pivots.
 #pragma once
 
@@ -40,7 +43,7 @@ enum class AllocationPriority : int32_t {
 };
 
 struct ControlAllocatorParams {
-  AllocationMethod method{AllocationMethod::Prioritized};                     // CA_METHOD
+  AllocationMethod method{AllocationMethod::Prioritized};                      // CA_METHOD
   AllocationPriority priority{AllocationPriority::RollPitchYawThrustLateral};  // CA_PRIO
 
   Result validate() const;
@@ -62,12 +65,12 @@ enum WrenchAxis : int { kRoll = 0, kPitch = 1, kYaw = 2, kThrustX = 3, kThrustY 
 struct AllocationOutput {
   std::array<float, kMaxRotors> u{};  // rotor commands; entries >= count are 0
   int count{0};
-  Vec3 torque_achieved{0.f, 0.f, 0.f};  // normalized
-  Vec3 thrust_achieved{0.f, 0.f, 0.f};  // normalized, body FRD
+  Vec3 torque_achieved{0.f, 0.f, 0.f};     // normalized
+  Vec3 thrust_achieved{0.f, 0.f, 0.f};     // normalized, body FRD
   Vec3 unallocated_torque{0.f, 0.f, 0.f};  // setpoint - achieved
   Vec3 unallocated_thrust{0.f, 0.f, 0.f};
-  // Per axis (PX4 row order): the setpoint asked for more (positive) / less (negative) than achieved.
-  // The rate controller stops integrating in a saturated direction (anti-windup).
+  // Per axis (PX4 row order): the setpoint asked for more (positive) / less (negative) than
+  // achieved. The rate controller stops integrating in a saturated direction (anti-windup).
   std::array<bool, 6> saturation_positive{};
   std::array<bool, 6> saturation_negative{};
   bool saturated{false};  // some axis not achieved
@@ -97,7 +100,8 @@ class ControlAllocator {
 
   void setPriority(AllocationPriority priority);
   AllocationPriority priority() const { return priority_; }
-  // Priority level (0 = kept best) of a wrench axis under the current priority, and the level count.
+  // Priority level (0 = kept best) of a wrench axis under the current priority, and the level
+  // count.
   int levelOf(int axis) const;
   int levelCount() const;
 

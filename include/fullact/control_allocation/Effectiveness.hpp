@@ -1,12 +1,13 @@
 // Control effectiveness of a rotor airframe: the 6 x N matrix from rotor commands to body wrench.
 //
-// Rows as PX4's ActuatorEffectiveness: 0..2 torque (roll, pitch, yaw), 3..5 thrust (x, y, z), body FRD.
-// Column i (physical): torque ct_i (p_i x a_i) - ct_i km_i a_i [N m], force ct_i a_i [N].
+// Rows as PX4's ActuatorEffectiveness: 0..2 torque (roll, pitch, yaw), 3..5 thrust (x, y, z), body
+// FRD. Column i (physical): torque ct_i (p_i x a_i) - ct_i km_i a_i [N m], force ct_i a_i [N].
 // Normalized (what the allocator and the controllers use, docs/allocation.md):
 //   force rows  / F_max        with F_max the largest collective thrust along -z_B [N]
-//   torque rows / (F_max * L)  with L the mean horizontal distance of the rotors from the z axis [m]
-// so a normalized thrust of 1 is full collective thrust and a normalized torque of 1 is full collective
-// thrust acting on a lever of one arm length. Unused columns (i >= count) are zero.
+//   torque rows / (F_max * L)  with L the mean horizontal distance of the rotors from the z axis
+//   [m]
+// so a normalized thrust of 1 is full collective thrust and a normalized torque of 1 is full
+// collective thrust acting on a lever of one arm length. Unused columns (i >= count) are zero.
 #pragma once
 
 #include "fullact/control_allocation/AirframeGeometry.hpp"
@@ -27,22 +28,22 @@ class Effectiveness {
   int rotorCount() const { return count_; }
   const AirframeGeometry& geometry() const { return geometry_; }
 
-  const Matrix& matrix() const { return normalized_; }       // normalized units
-  const Matrix& physicalMatrix() const { return physical_; }  // N m and N
+  const Matrix& matrix() const { return normalized_; }          // normalized units
+  const Matrix& physicalMatrix() const { return physical_; }    // N m and N
   const PseudoInverse& pseudoInverse() const { return pinv_; }  // Moore-Penrose, of matrix()
 
   // Command bounds per rotor; unused rotors have [0, 0].
   const RotorVector& uMin() const { return u_min_; }
   const RotorVector& uMax() const { return u_max_; }
 
-  float maxThrust() const { return f_max_; }          // F_max [N]
+  float maxThrust() const { return f_max_; }           // F_max [N]
   float armLength() const { return arm_; }             // L [m]
   float torqueScale() const { return f_max_ * arm_; }  // N m per normalized torque unit
 
   int rank() const { return rank_; }
   bool fullyActuated() const { return rank_ == 6; }
-  // Why the airframe is not fully actuated, or "" when it is. Controllers that need 6-D wrenches fall
-  // back to the full-tilt (underactuated) attitude strategy and report this message.
+  // Why the airframe is not fully actuated, or "" when it is. Controllers that need 6-D wrenches
+  // fall back to the full-tilt (underactuated) attitude strategy and report this message.
   const char* actuationMessage() const;
 
  private:

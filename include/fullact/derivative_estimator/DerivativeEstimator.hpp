@@ -1,5 +1,5 @@
-// Derivative of a sampled 3-vector, low-pass filtered (first order): the velocity derivative for the
-// position loop's D term (PX4: MPC_VELD_LP) and the angular acceleration for the rate loop's
+// Derivative of a sampled 3-vector, low-pass filtered (first order): the velocity derivative for
+// the position loop's D term (PX4: MPC_VELD_LP) and the angular acceleration for the rate loop's
 // (PX4 sensors: IMU_DGYRO_CUTOFF). A non-finite sample is skipped; the first sample after reset()
 // only primes the difference.
 #pragma once

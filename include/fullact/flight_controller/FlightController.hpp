@@ -3,7 +3,8 @@
 //   position loop (FA_POS_LOOP_HZ, ~50 Hz)   PositionControl -> F_des^I
 //   attitude loop (FA_ATT_LOOP_HZ, 250 Hz)   AttitudeSetpointGenerator -> q_sp,
 //                                            ThrustSetpointGenerator (F_des^I re-projected with the
-//                                            freshest attitude) -> F_sp^B, AttitudeControl -> rate_sp
+//                                            freshest attitude) -> F_sp^B, AttitudeControl ->
+//                                            rate_sp
 //   rate loop     (FA_RATE_LOOP_HZ, 1 kHz)   RateControl -> torque_sp, ControlAllocator -> u
 //
 // The board calls update() at the rate-loop rate with a time stamp; each loop runs when its
@@ -41,16 +42,16 @@ namespace fullact {
 
 // Status bits of FlightControllerOutput::flags.
 enum FlightControllerFlags : uint32_t {
-  kFcNotInitialized = 1u << 0,    // init() not called or failed: rotors at zero
-  kFcUnderactuated = 1u << 1,     // allocation rank < 6: attitude strategy forced to full-tilt
-  kFcParamRejected = 1u << 2,     // the last parameter push was refused (see param_message)
-  kFcSetpointInvalid = 1u << 3,   // setpoint refused by PositionControl: failsafe hold in use
-  kFcStateInvalid = 1u << 4,      // non-finite attitude or rates: previous commands held
-  kFcGeometryPending = 1u << 5,   // CA_* changed while armed: applied at the next disarm
+  kFcNotInitialized = 1u << 0,      // init() not called or failed: rotors at zero
+  kFcUnderactuated = 1u << 1,       // allocation rank < 6: attitude strategy forced to full-tilt
+  kFcParamRejected = 1u << 2,       // the last parameter push was refused (see param_message)
+  kFcSetpointInvalid = 1u << 3,     // setpoint refused by PositionControl: failsafe hold in use
+  kFcStateInvalid = 1u << 4,        // non-finite attitude or rates: previous commands held
+  kFcGeometryPending = 1u << 5,     // CA_* changed while armed: applied at the next disarm
   kFcAllocationDegraded = 1u << 6,  // the allocation did not reach its optimum (allocation_status)
-  kFcRanPosition = 1u << 8,       // the position loop ran in this update
-  kFcRanAttitude = 1u << 9,       // the attitude loop ran in this update
-  kFcRanRate = 1u << 10,          // the rate loop ran in this update
+  kFcRanPosition = 1u << 8,         // the position loop ran in this update
+  kFcRanAttitude = 1u << 9,         // the attitude loop ran in this update
+  kFcRanRate = 1u << 10,            // the rate loop ran in this update
 };
 
 struct FlightControllerOutput {
@@ -64,12 +65,12 @@ struct FlightControllerOutput {
   Vec3 velocity_sp{0.f, 0.f, 0.f};      // after PositionControl's limits (NaN: not controlled)
   Vec3 acceleration_sp{0.f, 0.f, 0.f};  // [m/s^2]
   float yaw_sp{0.f};
-  AttitudeSetpoint attitude_sp{};       // q_sp, its Euler angles, tilt, strategy, flags
-  ThrustSetpoint thrust_sp{};           // F_sp^B, lateral margin, strategy, flags
-  Vec3 rate_sp{0.f, 0.f, 0.f};          // [rad/s]
-  Vec3 torque_sp{0.f, 0.f, 0.f};        // normalized
-  Vec3 torque_achieved{0.f, 0.f, 0.f};  // normalized, from the allocation
-  Vec3 thrust_achieved{0.f, 0.f, 0.f};  // normalized, body FRD
+  AttitudeSetpoint attitude_sp{};             // q_sp, its Euler angles, tilt, strategy, flags
+  ThrustSetpoint thrust_sp{};                 // F_sp^B, lateral margin, strategy, flags
+  Vec3 rate_sp{0.f, 0.f, 0.f};                // [rad/s]
+  Vec3 torque_sp{0.f, 0.f, 0.f};              // normalized
+  Vec3 torque_achieved{0.f, 0.f, 0.f};        // normalized, from the allocation
+  Vec3 thrust_achieved{0.f, 0.f, 0.f};        // normalized, body FRD
   std::array<bool, 6> saturation_positive{};  // allocation, PX4 row order
   std::array<bool, 6> saturation_negative{};
   AllocationStatus allocation_status{AllocationStatus::Ok};
@@ -90,8 +91,8 @@ class FlightController {
   // update()), without changing anything: lets a board refuse a change before making it.
   static Result checkParameters(const ParameterStore& store);
 
-  Result arm();     // Disarmed -> Armed; needs init()
-  void disarm();    // any -> Disarmed: rotors at zero, integrators and generators reset
+  Result arm();      // Disarmed -> Armed; needs init()
+  void disarm();     // any -> Disarmed: rotors at zero, integrators and generators reset
   Result takeoff();  // Armed -> Takeoff
   Result land();     // Takeoff / Flying -> Landing
   // Armed -> Flying at once, holding `state`'s position and yaw: for simulations that start in the

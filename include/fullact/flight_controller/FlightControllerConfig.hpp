@@ -1,6 +1,6 @@
 // Every parameter the flight controller pushes into its modules, read from the store at once, so a
-// push is validated as a whole before any of it applies: the controller never flies a mix of old and
-// new values, and a ground station can ask whether a change would be accepted before making it
+// push is validated as a whole before any of it applies: the controller never flies a mix of old
+// and new values, and a ground station can ask whether a change would be accepted before making it
 // (FlightController::checkParameters).
 #pragma once
 
@@ -17,11 +17,11 @@ namespace fullact {
 
 // The controller's own values: loop rates, the lateral limit's source, filters.
 struct FlightControllerParams {
-  float pos_loop_hz{50.f};     // FA_POS_LOOP_HZ
-  float att_loop_hz{250.f};    // FA_ATT_LOOP_HZ
-  float rate_loop_hz{1000.f};  // FA_RATE_LOOP_HZ
-  float lat_max{-1.f};         // FA_LAT_MAX: >= 0 a constant limit, < 0 the geometry's table
-  float veld_cutoff_hz{5.f};   // MPC_VELD_LP: velocity derivative filter
+  float pos_loop_hz{50.f};      // FA_POS_LOOP_HZ
+  float att_loop_hz{250.f};     // FA_ATT_LOOP_HZ
+  float rate_loop_hz{1000.f};   // FA_RATE_LOOP_HZ
+  float lat_max{-1.f};          // FA_LAT_MAX: >= 0 a constant limit, < 0 the geometry's table
+  float veld_cutoff_hz{5.f};    // MPC_VELD_LP: velocity derivative filter
   float dgyro_cutoff_hz{30.f};  // IMU_DGYRO_CUTOFF: angular acceleration filter
 
   Result validate() const;

@@ -1,10 +1,11 @@
 // The maximum lateral thrust F_lmax that the setpoint generators respect.
 //
-// The paper takes F_lmax as a constant (FA_LAT_MAX > 0 keeps that). The real attainable lateral thrust
-// of a tilted-rotor airframe depends on the direction in the body x-y plane and on the normal thrust
-// (the attainable set is a polytope, PX4 issue #22746). The allocation module computes it once at
-// start-up from the geometry (an exact LP per grid point) and stores it here as a table; the control
-// loop only interpolates. All quantities are normalized thrust (1 = maximum collective thrust).
+// The paper takes F_lmax as a constant (FA_LAT_MAX > 0 keeps that). The real attainable lateral
+// thrust of a tilted-rotor airframe depends on the direction in the body x-y plane and on the
+// normal thrust (the attainable set is a polytope, PX4 issue #22746). The allocation module
+// computes it once at start-up from the geometry (an exact LP per grid point) and stores it here as
+// a table; the control loop only interpolates. All quantities are normalized thrust (1 = maximum
+// collective thrust).
 #pragma once
 
 #include <array>
@@ -15,8 +16,8 @@ namespace fullact {
 
 class LateralThrustLimit {
  public:
-  static constexpr int kDirections = 72;      // 5 deg steps over the full circle
-  static constexpr int kNormalLevels = 21;    // normal thrust 0 .. kNormalMax
+  static constexpr int kDirections = 72;    // 5 deg steps over the full circle
+  static constexpr int kNormalLevels = 21;  // normal thrust 0 .. kNormalMax
   static constexpr float kNormalMax = 1.f;
 
   LateralThrustLimit() { (void)setConstant(0.f); }  // (0 is always accepted)
@@ -24,8 +25,8 @@ class LateralThrustLimit {
   // The paper's constant limit, the same in every direction and at every normal thrust.
   Result setConstant(float lat_max);
 
-  // Table mode. table[i][j]: limit at direction i * 360/kDirections deg (body frame, from +x toward +y)
-  // and normal thrust j * kNormalMax / (kNormalLevels - 1). Values must be finite and >= 0.
+  // Table mode. table[i][j]: limit at direction i * 360/kDirections deg (body frame, from +x toward
+  // +y) and normal thrust j * kNormalMax / (kNormalLevels - 1). Values must be finite and >= 0.
   using Table = std::array<std::array<float, kNormalLevels>, kDirections>;
   Result setTable(const Table& table);
 
@@ -33,8 +34,10 @@ class LateralThrustLimit {
   float constant() const { return constant_; }
   const Table& table() const { return table_; }
 
-  // Limit for a lateral thrust pointing at `direction` (rad, body frame) with normal thrust `normal`
-  // (>= 0 means upward along -z_B). Bilinear interpolation, periodic in direction, clamped in normal.
+  // Limit for a lateral thrust pointing at `direction` (rad, body frame) with normal thrust
+  // `normal`
+  // (>= 0 means upward along -z_B). Bilinear interpolation, periodic in direction, clamped in
+  // normal.
   float maxLateral(float direction, float normal) const;
 
   // The same, with the direction taken from a body-frame lateral vector (x, y). A zero vector gets

@@ -9,10 +9,10 @@
 //   UNIT, GROUP, SHORT, LONG   string literals (LONG may be "")
 //   ENUM    "0:Name;1:Name" for enumerated INT32 parameters, else ""
 //
-// Modules never read the store in their inner loop: FlightController compares the store's generation
-// counter with the one it saw last and, when it changed, pushes the new values into the modules'
-// setters (the one place where parameters flow in). So a parameter set mid-flight takes effect at the
-// next controller update.
+// Modules never read the store in their inner loop: FlightController compares the store's
+// generation counter with the one it saw last and, when it changed, pushes the new values into the
+// modules' setters (the one place where parameters flow in). So a parameter set mid-flight takes
+// effect at the next controller update.
 #pragma once
 
 #include <cstddef>
@@ -47,9 +47,17 @@ struct ParamMeta {
 };
 
 inline constexpr ParamMeta kParamMeta[] = {
-#define FULLACT_PARAM(NAME, TYPE, DEFAULT, MIN, MAX, UNIT, GROUP, SHORT, LONG, ENUM)               \
-  {#NAME,  ParamType::TYPE, static_cast<float>(DEFAULT), static_cast<float>(MIN),                 \
-   static_cast<float>(MAX), UNIT, GROUP, SHORT, LONG, ENUM},
+#define FULLACT_PARAM(NAME, TYPE, DEFAULT, MIN, MAX, UNIT, GROUP, SHORT, LONG, ENUM) \
+  {#NAME,                                                                            \
+   ParamType::TYPE,                                                                  \
+   static_cast<float>(DEFAULT),                                                      \
+   static_cast<float>(MIN),                                                          \
+   static_cast<float>(MAX),                                                          \
+   UNIT,                                                                             \
+   GROUP,                                                                            \
+   SHORT,                                                                            \
+   LONG,                                                                             \
+   ENUM},
 #include "fullact/parameters/ParamList.inc"
 #undef FULLACT_PARAM
 };
@@ -67,10 +75,10 @@ constexpr bool rowValid(ParamType type, float def, float lo, float hi) {
 }  // namespace param_detail
 
 // Compile-time checks of every row: a bad row names itself in the compiler error.
-#define FULLACT_PARAM(NAME, TYPE, DEFAULT, MIN, MAX, UNIT, GROUP, SHORT, LONG, ENUM)               \
-  static_assert(sizeof(#NAME) - 1 <= kParamNameMaxLen, "parameter name longer than 16: " #NAME);   \
-  static_assert(param_detail::rowValid(ParamType::TYPE, static_cast<float>(DEFAULT),               \
-                                       static_cast<float>(MIN), static_cast<float>(MAX)),          \
+#define FULLACT_PARAM(NAME, TYPE, DEFAULT, MIN, MAX, UNIT, GROUP, SHORT, LONG, ENUM)             \
+  static_assert(sizeof(#NAME) - 1 <= kParamNameMaxLen, "parameter name longer than 16: " #NAME); \
+  static_assert(param_detail::rowValid(ParamType::TYPE, static_cast<float>(DEFAULT),             \
+                                       static_cast<float>(MIN), static_cast<float>(MAX)),        \
                 "parameter default outside [min, max] or non-integral INT32: " #NAME);
 #include "fullact/parameters/ParamList.inc"
 #undef FULLACT_PARAM
@@ -93,8 +101,8 @@ class ParameterStore {
   // Every parameter back to its default; counts as a change of each one that differed.
   void resetToDefaults();
 
-  float getFloat(ParamId id) const;   // FLOAT parameters; an INT32 one is returned converted
-  int32_t getInt(ParamId id) const;   // INT32 parameters; a FLOAT one is returned truncated
+  float getFloat(ParamId id) const;  // FLOAT parameters; an INT32 one is returned converted
+  int32_t getInt(ParamId id) const;  // INT32 parameters; a FLOAT one is returned truncated
   bool getBool(ParamId id) const { return getInt(id) != 0; }
   float get(ParamId id) const { return getFloat(id); }
 
@@ -151,10 +159,11 @@ struct ParamLoadOptions {
 };
 
 // Validates every line first and applies all of them only if every line is valid (all or nothing).
-// A parameter present twice is an error. On error *err (if given) names the line and the problem and
-// the store is unchanged. *applied (if given) receives the number of parameters set.
+// A parameter present twice is an error. On error *err (if given) names the line and the problem
+// and the store is unchanged. *applied (if given) receives the number of parameters set.
 Result loadParamsText(ParameterStore& store, const char* text, size_t len, ParamLoadError* err,
-                      const ParamLoadOptions& options = ParamLoadOptions{}, size_t* applied = nullptr);
+                      const ParamLoadOptions& options = ParamLoadOptions{},
+                      size_t* applied = nullptr);
 
 struct ParamWriteOptions {
   uint8_t vehicle_id{1};
@@ -162,8 +171,8 @@ struct ParamWriteOptions {
   bool only_changed{false};  // write only parameters that differ from their default
 };
 
-// Writes a QGC .params text into buf (always NUL-terminated when cap > 0). *needed receives the full
-// length without the NUL; fails if cap is too small (buf then holds a truncated text).
+// Writes a QGC .params text into buf (always NUL-terminated when cap > 0). *needed receives the
+// full length without the NUL; fails if cap is too small (buf then holds a truncated text).
 Result writeParamsText(const ParameterStore& store, char* buf, size_t cap, size_t* needed,
                        const ParamWriteOptions& options = ParamWriteOptions{});
 

@@ -1,12 +1,13 @@
-// Multicopter position control with PX4's semantics (PX4 src/modules/mc_pos_control PositionControl):
-// P on position, PID on velocity with tracking anti-windup on the horizontal integrator, velocity,
-// tilt and thrust limits, vertical-thrust priority with a horizontal margin. NaN in a setpoint
-// component means "not controlled" (the axis is then driven by the next derivative that is given).
+// Multicopter position control with PX4's semantics (PX4 src/modules/mc_pos_control
+// PositionControl): P on position, PID on velocity with tracking anti-windup on the horizontal
+// integrator, velocity, tilt and thrust limits, vertical-thrust priority with a horizontal margin.
+// NaN in a setpoint component means "not controlled" (the axis is then driven by the next
+// derivative that is given).
 //
-// Output: the desired thrust F_des^I in NED, normalized (1 = maximum collective thrust, same unit on
-// every axis) with gravity already compensated: hovering gives (0, 0, -hover_thrust). It is exactly
-// PX4's thrust setpoint vector; turning it into an attitude and a body thrust is left to the
-// attitude and thrust setpoint generators.
+// Output: the desired thrust F_des^I in NED, normalized (1 = maximum collective thrust, same unit
+// on every axis) with gravity already compensated: hovering gives (0, 0, -hover_thrust). It is
+// exactly PX4's thrust setpoint vector; turning it into an attitude and a body thrust is left to
+// the attitude and thrust setpoint generators.
 #pragma once
 
 #include "fullact/common/math.hpp"
@@ -25,18 +26,18 @@ struct PositionControlStates {
 // Gains and limits (PX4 defaults), all validated together: the thrust limits and the hover thrust
 // constrain each other, so they can only be checked as a set.
 struct PositionControlParams {
-  Vec3 pos_p{0.95f, 0.95f, 1.f};   // MPC_XY_P, MPC_Z_P [1/s], >= 0
-  Vec3 vel_p{1.8f, 1.8f, 4.f};     // MPC_XY_VEL_P_ACC, MPC_Z_VEL_P_ACC, >= 0, horizontal > 0
-  Vec3 vel_i{0.4f, 0.4f, 2.f};     // MPC_XY_VEL_I_ACC, MPC_Z_VEL_I_ACC, >= 0
-  Vec3 vel_d{0.2f, 0.2f, 0.f};     // MPC_XY_VEL_D_ACC, MPC_Z_VEL_D_ACC, >= 0
-  float vel_max_xy{12.f};          // MPC_XY_VEL_MAX [m/s], > 0
-  float vel_max_up{3.f};           // MPC_Z_VEL_MAX_UP [m/s], > 0
-  float vel_max_down{1.5f};        // MPC_Z_VEL_MAX_DN [m/s], > 0
-  float thr_min{0.12f};            // MPC_THR_MIN, normalized: 0 <= min < hover < max <= 1
-  float thr_max{1.f};              // MPC_THR_MAX
-  float hover_thrust{0.5f};        // MPC_THR_HOVER
-  float thr_xy_margin{0.3f};       // MPC_THR_XY_MARG, [0, 1)
-  float tilt_max{deg2rad(45.f)};   // MPC_TILTMAX_AIR [rad], (0, pi/2]
+  Vec3 pos_p{0.95f, 0.95f, 1.f};  // MPC_XY_P, MPC_Z_P [1/s], >= 0
+  Vec3 vel_p{1.8f, 1.8f, 4.f};    // MPC_XY_VEL_P_ACC, MPC_Z_VEL_P_ACC, >= 0, horizontal > 0
+  Vec3 vel_i{0.4f, 0.4f, 2.f};    // MPC_XY_VEL_I_ACC, MPC_Z_VEL_I_ACC, >= 0
+  Vec3 vel_d{0.2f, 0.2f, 0.f};    // MPC_XY_VEL_D_ACC, MPC_Z_VEL_D_ACC, >= 0
+  float vel_max_xy{12.f};         // MPC_XY_VEL_MAX [m/s], > 0
+  float vel_max_up{3.f};          // MPC_Z_VEL_MAX_UP [m/s], > 0
+  float vel_max_down{1.5f};       // MPC_Z_VEL_MAX_DN [m/s], > 0
+  float thr_min{0.12f};           // MPC_THR_MIN, normalized: 0 <= min < hover < max <= 1
+  float thr_max{1.f};             // MPC_THR_MAX
+  float hover_thrust{0.5f};       // MPC_THR_HOVER
+  float thr_xy_margin{0.3f};      // MPC_THR_XY_MARG, [0, 1)
+  float tilt_max{deg2rad(45.f)};  // MPC_TILTMAX_AIR [rad], (0, pi/2]
 
   Result validate() const;
 };
@@ -65,15 +66,15 @@ class PositionControl {
 
   // The horizontal thrust (NED, normalized) the stages after this one actually produced in the last
   // step: the Thrust Setpoint Generator bounds the lateral thrust and the allocation may cut it
-  // further, neither of which this controller sees. The tracking anti-windup treats whatever they did
-  // not produce as saturation, so the integrator does not wind up while pushing against a wall or a
-  // lateral limit. NaN (the default) means unknown: only this controller's own limits count.
+  // further, neither of which this controller sees. The tracking anti-windup treats whatever they
+  // did not produce as saturation, so the integrator does not wind up while pushing against a wall
+  // or a lateral limit. NaN (the default) means unknown: only this controller's own limits count.
   void setProducedHorizontalThrust(const Vec2& thrust_xy) { thr_xy_produced_ = thrust_xy; }
   void setInputSetpoint(const TrajectorySetpoint& setpoint);
 
   // Runs the cascade for a time step dt [s] (> 0). Returns false when the setpoint combination is
-  // invalid or a needed state is not finite (see inputValid()); the thrust setpoint and the integrator
-  // then keep their previous values.
+  // invalid or a needed state is not finite (see inputValid()); the thrust setpoint and the
+  // integrator then keep their previous values.
   bool update(float dt);
 
   // PX4's rule: each axis needs a position, velocity or acceleration setpoint; x and y come in

@@ -27,8 +27,8 @@ struct RateControlParams {
 
 void readParams(const ParameterStore& store, RateControlParams& out);
 
-// Per-axis saturation reported by the allocation: bit i set = axis i (roll, pitch, yaw) could not be
-// produced in the positive / negative direction.
+// Per-axis saturation reported by the allocation: bit i set = axis i (roll, pitch, yaw) could not
+// be produced in the positive / negative direction.
 struct TorqueSaturation {
   uint8_t positive{0};
   uint8_t negative{0};
@@ -47,10 +47,11 @@ class RateControl {
   // From the allocation of the previous step; used by the next update().
   void setSaturationStatus(const TorqueSaturation& saturation) { saturation_ = saturation; }
 
-  // rate, rate_sp [rad/s], angular_accel [rad/s^2] (body FRD), dt [s]. landed freezes the integrator
-  // (PX4 does so to avoid winding up on the ground). A non-finite input gives zero torque and leaves
-  // the integrator alone.
-  Vec3 update(const Vec3& rate, const Vec3& rate_sp, const Vec3& angular_accel, float dt, bool landed);
+  // rate, rate_sp [rad/s], angular_accel [rad/s^2] (body FRD), dt [s]. landed freezes the
+  // integrator (PX4 does so to avoid winding up on the ground). A non-finite input gives zero
+  // torque and leaves the integrator alone.
+  Vec3 update(const Vec3& rate, const Vec3& rate_sp, const Vec3& angular_accel, float dt,
+              bool landed);
 
   void resetIntegral() { rate_int_.setZero(); }
   const Vec3& integral() const { return rate_int_; }

@@ -11,9 +11,9 @@
 namespace fullact {
 
 struct TakeoffParams {
-  float speed{1.5f};            // MPC_TKO_SPEED [m/s], > 0
-  float ramp_time{3.f};         // MPC_TKO_RAMP_T [s], >= 0 (0: no ramp)
-  float altitude{2.5f};         // MIS_TAKEOFF_ALT [m] above the start, >= 0
+  float speed{1.5f};              // MPC_TKO_SPEED [m/s], > 0
+  float ramp_time{3.f};           // MPC_TKO_RAMP_T [s], >= 0 (0: no ramp)
+  float altitude{2.5f};           // MIS_TAKEOFF_ALT [m] above the start, >= 0
   float ramp_start_speed{2.45f};  // [m/s] downward: g / MPC_Z_VEL_P_ACC (0 when that gain is 0)
 
   Result validate() const;
@@ -30,7 +30,8 @@ class Takeoff {
   Result start(const Vec3& position, float yaw);
 
   // The setpoint for the next position-loop step of dt [s] at the measured `position`. Once the
-  // target altitude is reached (within 5 cm) done() is true and the setpoint holds the target point.
+  // target altitude is reached (within 5 cm) done() is true and the setpoint holds the target
+  // point.
   TrajectorySetpoint update(float dt, const Vec3& position);
 
   bool active() const { return active_; }

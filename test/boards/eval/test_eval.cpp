@@ -11,16 +11,18 @@
 #include "fullact/common/math.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
 
-using nlohmann::json;
 using fullact::eval::evalLine;
+using nlohmann::json;
 
 namespace {
 json run(const std::string& line) { return json::parse(evalLine(line)); }
 }  // namespace
 
 TEST(FullactEval, WorkedMinimumTiltNumbers) {
-  // docs/design.md, "Reference figures": acceleration (1, 1, 0) with a 0.5 m/s^2 lateral limit, in acceleration units.
-  const json out = run(R"({"mode":"min_tilt","thrust":[1,1,-9.80665],"lat_max":0.5,"proj":"setpoint"})");
+  // docs/design.md, "Reference figures": acceleration (1, 1, 0) with a 0.5 m/s^2 lateral limit, in
+  // acceleration units.
+  const json out =
+      run(R"({"mode":"min_tilt","thrust":[1,1,-9.80665],"lat_max":0.5,"proj":"setpoint"})");
   ASSERT_FALSE(out.contains("error")) << out.dump();
   EXPECT_NEAR(fullact::rad2deg(out["tilt"].get<float>()), 5.313f, 2e-3f);
   EXPECT_NEAR(out["tilt_dir"].get<float>(), fullact::kPi / 4.f, 1e-5f);
@@ -42,10 +44,12 @@ TEST(FullactEval, Method1OnLevelAttitude) {
 }
 
 TEST(FullactEval, FixedTiltAndAttitudeKeys) {
-  const json ft = run(R"({"mode":"fixed_tilt","thrust":[0,0,-0.5],"tilt_angle":0.2,"tilt_dir":1.0,"yaw":2.0})");
+  const json ft =
+      run(R"({"mode":"fixed_tilt","thrust":[0,0,-0.5],"tilt_angle":0.2,"tilt_dir":1.0,"yaw":2.0})");
   EXPECT_NEAR(ft["tilt"].get<float>(), 0.2f, 1e-5f);
   EXPECT_NEAR(ft["tilt_dir"].get<float>(), 1.0f, 1e-4f);
-  const json fa = run(R"({"mode":"fixed_attitude","thrust":[0,0,-0.5],"roll":0.1,"pitch":-0.2,"yaw":0.5})");
+  const json fa =
+      run(R"({"mode":"fixed_attitude","thrust":[0,0,-0.5],"roll":0.1,"pitch":-0.2,"yaw":0.5})");
   EXPECT_NEAR(fa["euler"][0].get<float>(), 0.1f, 1e-5f);
   EXPECT_NEAR(fa["euler"][1].get<float>(), -0.2f, 1e-5f);
   EXPECT_NEAR(fa["euler"][2].get<float>(), 0.5f, 1e-5f);
@@ -80,9 +84,11 @@ TEST(FullactEval, ExecutableAnswersEveryLineInOrder) {
   const std::string input = std::string(::testing::TempDir()) + "/eval_in.jsonl";
   {
     std::ofstream f(input);
-    f << R"({"mode":"zero_tilt","thrust":[0,0,-0.5]})" << "\n"
+    f << R"({"mode":"zero_tilt","thrust":[0,0,-0.5]})"
+      << "\n"
       << "garbage\n\n"
-      << R"({"mode":"full_tilt","thrust":[0.1,0,-0.5]})" << "\n";
+      << R"({"mode":"full_tilt","thrust":[0.1,0,-0.5]})"
+      << "\n";
   }
   const std::string cmd = std::string(FULLACT_EVAL_BIN) + " < " + input;
   FILE* p = popen(cmd.c_str(), "r");

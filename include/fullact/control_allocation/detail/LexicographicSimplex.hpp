@@ -7,8 +7,8 @@
 //            f_l = sum_j c_l(j) x_j + sum_i w_l(i) (p_i + q_i)
 //
 // The elastic slacks make the all-slack basis feasible for any x at its bounds, so no phase 1 is
-// needed: a hard equality is a row whose slacks carry weight at level 0 (infeasible if f_0 > 0 at the
-// optimum). A structural variable may start anywhere inside its bounds (a warm start near the
+// needed: a hard equality is a row whose slacks carry weight at level 0 (infeasible if f_0 > 0 at
+// the optimum). A structural variable may start anywhere inside its bounds (a warm start near the
 // answer); such a non-basic variable may then move either way until it reaches a bound or enters.
 // Levels are optimized one after the other. A level usually ends with each of its cost variables
 // non-basic at its best bound (an elastic slack at 0, a scale at its maximum): it then cannot do
@@ -18,7 +18,8 @@
 // a finished one against float round-off. The prioritised allocation alternates two
 // kinds of level: weights w = 1 on a priority level's rows (its L1 error), then a cost -1 on that
 // level's scale variable (maximize it). Everything lives in fixed arrays (no heap); the number of
-// pivots is capped, and the iterate stays primal feasible, so stopping early still returns bounded x.
+// pivots is capped, and the iterate stays primal feasible, so stopping early still returns bounded
+// x.
 //
 // detail/: an implementation type of the control allocation, not public API. This header holds the
 // class layout (an allocator embeds its LP, no heap) and the small setters; the solver's member
@@ -51,7 +52,7 @@ template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 class LexicographicSimplex {
  public:
   static constexpr int kMaxVars = kMaxStruct + 2 * kMaxRows;
-  static constexpr int kMaxCols = kMaxStruct + kMaxRows;  // stored tableau columns
+  static constexpr int kMaxCols = kMaxStruct + kMaxRows;      // stored tableau columns
   static constexpr int kPricedVars = (kMaxVars + 3) / 4 * 4;  // pricing runs in four lanes
   enum class Status { Optimal, IterationLimit, Unbounded, BadInput };
   // Array bounds are sizes; the counts above are ints because every index in the solver is.
@@ -111,8 +112,8 @@ class LexicographicSimplex {
 
  private:
   // Variables: structural j < n, then p_i (index n + i), then q_i (index n + m + i). The columns of
-  // p_i and q_i are -e_i and +e_i, so in every basis their tableau columns are opposite; only q's is
-  // stored (storage column n + i), and p's reduced cost is 2 w(i) minus q's.
+  // p_i and q_i are -e_i and +e_i, so in every basis their tableau columns are opposite; only q's
+  // is stored (storage column n + i), and p's reduced cost is 2 w(i) minus q's.
   S lowerOf(int j) const { return lo_v_[j]; }  // (filled by initialize)
   S upperOf(int j) const { return hi_v_[j]; }
   S costOf(int l, int j) const {
@@ -162,10 +163,10 @@ class LexicographicSimplex {
   void fixSignificant();
 
   // The least value a level can take is reached when each of its cost variables sits at its best
-  // bound (the lower one for a positive cost, the upper one for a negative cost, which a slack never
-  // reaches): the level is then optimal without pricing. This is how a level usually ends: its
-  // rows met exactly (elastic slacks at 0), or its scale at 1. Only non-basic variables count (a
-  // basic one at its bound would be degenerate, and could drift off it along tiny pivots).
+  // bound (the lower one for a positive cost, the upper one for a negative cost, which a slack
+  // never reaches): the level is then optimal without pricing. This is how a level usually ends:
+  // its rows met exactly (elastic slacks at 0), or its scale at 1. Only non-basic variables count
+  // (a basic one at its bound would be degenerate, and could drift off it along tiny pivots).
   bool atBestBounds(int l) const;
   // Holds those variables there from then on, so the level keeps its optimum exactly whatever the
   // later levels move (no reduced-cost fixing needed).
@@ -200,7 +201,7 @@ class LexicographicSimplex {
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
   S rc_[dim(kPricedVars)]{};  // reduced costs on the level being optimized (0 past kMaxVars)
-  S lo_v_[dim(kMaxVars)]{};  // bounds of every variable (elastic slacks: [0, inf))
+  S lo_v_[dim(kMaxVars)]{};   // bounds of every variable (elastic slacks: [0, inf))
   S hi_v_[dim(kMaxVars)]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
   S basic_lo_[dim(kMaxRows)]{};  // bounds of the basic variables, by row
@@ -215,9 +216,10 @@ class LexicographicSimplex {
   int cost_var_[dim(kMaxLevels)][dim(kMaxVars)]{};  // per level, the variables with a non-zero cost
   S cost_val_[dim(kMaxLevels)][dim(kMaxVars)]{};
   int ncost_[dim(kMaxLevels)]{};
-  S cost_dense_[dim(kMaxLevels)][dim(kMaxVars)]{};  // costOf(l, j) for every variable (0 past the last)
-  bool costs_changed_{true};  // cost_var_ must be rebuilt
-  int level_{0};            // the level being optimized
+  S cost_dense_[dim(kMaxLevels)]
+               [dim(kMaxVars)]{};  // costOf(l, j) for every variable (0 past the last)
+  bool costs_changed_{true};       // cost_var_ must be rebuilt
+  int level_{0};                   // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
   State state_[dim(kMaxVars)]{};
 };

@@ -275,9 +275,7 @@ inline bool parse(const std::vector<uint8_t>& bytes, File& out, std::string& err
                                std::string(reinterpret_cast<const char*>(p + 9), size - 9u)});
         break;
       }
-      default:
-        error = std::string("unexpected message type '") + type + "'";
-        return false;
+      default: error = std::string("unexpected message type '") + type + "'"; return false;
     }
     first = false;
     pos += 3u + size;

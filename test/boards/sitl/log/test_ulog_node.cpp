@@ -25,9 +25,8 @@ double num(const nlohmann::json& v) {
                      : (v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.get<double>());
 }
 
-
-// Every mapped field of every row of the foreign parser's topics against the CSV column; returns how
-// many values were compared.
+// Every mapped field of every row of the foreign parser's topics against the CSV column; returns
+// how many values were compared.
 size_t compareWithCsv(const nlohmann::json& j, const log_test::Csv& csv) {
   size_t checked = 0;
   for (const auto& m : log_test::fieldMap()) {

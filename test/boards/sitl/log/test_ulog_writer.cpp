@@ -259,8 +259,7 @@ TEST(UlogWriter, RandomRoundTripThroughIndependentReader) {
               r.boolean(x & 1u);
               v.push_back(x & 1u);
               break;
-            default:
-              FAIL();
+            default: FAIL();
           }
         }
         vals.push_back(v);

@@ -74,7 +74,8 @@ TEST(SimGround, TouchdownLevelsAndKeepsHeading) {
   State s;
   s.position = Vec3d(3.0, 4.0, -0.05);
   s.velocity = Vec3d(0.5, 0.0, 1.0);
-  s.attitude = Quatd(Eigen::AngleAxisd(1.0, Vec3d::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3d::UnitX()));
+  s.attitude =
+      Quatd(Eigen::AngleAxisd(1.0, Vec3d::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3d::UnitX()));
   s.rates = Vec3d(0.2, 0.0, 0.0);
   sim.setState(s);
   EXPECT_FALSE(sim.landed());
@@ -196,7 +197,8 @@ TEST(SimWall, PushedIntoTheWallSettlesAtSpringDeflection) {
   EXPECT_NEAR(sim.contact().normal_force / push, 1.0, 0.02);
   EXPECT_NEAR(sim.contact().penetration / (push / k), 1.0, 0.02);
   // Energy bound: k d^2 / 2 <= m v^2 / 2 + F d at the deepest point.
-  const double bound = (push + std::sqrt(push * push + k * v.mass * impact_speed * impact_speed)) / k;
+  const double bound =
+      (push + std::sqrt(push * push + k * v.mass * impact_speed * impact_speed)) / k;
   EXPECT_GT(impact_speed, 0.5);
   EXPECT_LE(deepest, bound * 1.01);
   // Rod through the centre of mass along the normal: no torque, attitude undisturbed.

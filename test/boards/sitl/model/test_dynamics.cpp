@@ -184,15 +184,16 @@ TEST(SimDynamics, EscLinearisesThrustAndHandlesBadCommands) {
     double thrust1;  // and of rotor 1 (bidirectional)
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const Case cases[] = {{0.5, 0.5 * ct, 0.5 * ct},
-                        {0.9, 0.9 * ct, 0.9 * ct},
-                        {0.01, u_min * ct, 0.01 * ct},  // idle floor only for the unidirectional one
-                        {0.0, 0.0, 0.0},
-                        {-0.5, 0.0, -0.5 * ct},
-                        {3.0, ct, ct},
-                        {-3.0, 0.0, -ct},
-                        {nan, 0.0, 0.0},
-                        {std::numeric_limits<double>::infinity(), 0.0, 0.0}};
+  const Case cases[] = {
+      {0.5, 0.5 * ct, 0.5 * ct},
+      {0.9, 0.9 * ct, 0.9 * ct},
+      {0.01, u_min * ct, 0.01 * ct},  // idle floor only for the unidirectional one
+      {0.0, 0.0, 0.0},
+      {-0.5, 0.0, -0.5 * ct},
+      {3.0, ct, ct},
+      {-3.0, 0.0, -ct},
+      {nan, 0.0, 0.0},
+      {std::numeric_limits<double>::infinity(), 0.0, 0.0}};
   for (const Case& c : cases) {
     for (int k = 0; k < 400; ++k) {  // 40 time constants
       sim.step(uniform(c.u, 6));
@@ -203,8 +204,9 @@ TEST(SimDynamics, EscLinearisesThrustAndHandlesBadCommands) {
 }
 
 TEST(SimDynamics, RotorWrenchMatchesControllerEffectivenessColumns) {
-  // Property: at steady speeds the plant's wrench is sum u_i (ct a_i, ct (p_i x a_i) - ct km_i a_i),
-  // the controller's effectiveness (PX4 ActuatorEffectivenessRotors semantics), including the yaw sign.
+  // Property: at steady speeds the plant's wrench is sum u_i (ct a_i, ct (p_i x a_i) - ct km_i
+  // a_i), the controller's effectiveness (PX4 ActuatorEffectivenessRotors semantics), including the
+  // yaw sign.
   const VehicleDesc v = paperHexarotor();
   Simulator sim;
   std::string why;

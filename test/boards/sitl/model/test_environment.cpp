@@ -48,8 +48,9 @@ TEST(SimWind, GustPushesTheVehicleThroughDrag) {
 }
 
 TEST(SimWind, LowAltitudeDrydenParameters) {
-  // Hand computed at h = 20 ft (6.096 m), w20 = 15 m/s: sigma_w = 1.5, 0.177 + 0.000823 * 20 = 0.19346,
-  // sigma_u = 1.5 / 0.19346^0.4 = 2.89371, L_u = 20 / 0.19346^1.2 ft = 43.7659 m, L_w = 6.096 m.
+  // Hand computed at h = 20 ft (6.096 m), w20 = 15 m/s: sigma_w = 1.5, 0.177 + 0.000823 * 20 =
+  // 0.19346, sigma_u = 1.5 / 0.19346^0.4 = 2.89371, L_u = 20 / 0.19346^1.2 ft = 43.7659 m, L_w
+  // = 6.096 m.
   const DrydenTurbulence d = DrydenTurbulence::lowAltitude(6.096, 15.0);
   EXPECT_NEAR(d.sigma.z(), 1.5, 1e-12);
   EXPECT_NEAR(d.sigma.x(), 2.89371, 1e-5);
@@ -238,7 +239,9 @@ EnvironmentDesc busy(uint64_t seed) {
 struct Trace {
   std::vector<double> values;
   void add(const Vec3d& v) { values.insert(values.end(), v.data(), v.data() + 3); }
-  void add(const Quatd& q) { values.insert(values.end(), q.coeffs().data(), q.coeffs().data() + 4); }
+  void add(const Quatd& q) {
+    values.insert(values.end(), q.coeffs().data(), q.coeffs().data() + 4);
+  }
 };
 
 Trace run(uint64_t seed) {

@@ -96,8 +96,8 @@ TEST(SimParameters, ParametersReproduceThePaperHexarotor) {
   EXPECT_NEAR(hoverCommand(v), hoverCommand(ref), 1e-6);
 }
 
-// The controller's airframe file for the paper hexarotor and the model's built-in description agree:
-// the plant flies exactly the geometry the allocation is given.
+// The controller's airframe file for the paper hexarotor and the model's built-in description
+// agree: the plant flies exactly the geometry the allocation is given.
 TEST(SimParameters, PaperAirframeFileMatchesBuiltInHexarotor) {
   // Read with the boards' loader, as fullact_sitl does; the SIH_* values not in the file keep the
   // table defaults.

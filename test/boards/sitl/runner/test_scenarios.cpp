@@ -24,7 +24,8 @@ constexpr double kRadToDeg = 57.29577951308232;
 Scenario shipped(const std::string& name) {
   Scenario sc;
   std::string error;
-  const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" + name + ".yaml";
+  const std::string path =
+      std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" + name + ".yaml";
   EXPECT_TRUE(loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) << error;
   return sc;
 }
@@ -81,7 +82,8 @@ class PaperWaypoints : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const Scenario sc = shipped("paper_waypoints");
-    for (const char* label : {"full_tilt", "min_tilt", "zero_tilt", "fixed_tilt", "fixed_attitude"}) {
+    for (const char* label :
+         {"full_tilt", "min_tilt", "zero_tilt", "fixed_tilt", "fixed_attitude"}) {
       flights()[label] = fly(sc, variant(sc, label));
     }
   }
@@ -118,7 +120,8 @@ TEST_F(PaperWaypoints, MinimumTiltTiltsLessThanFullTiltInTheSameDirection) {
   for (size_t i = 0; i < std::min(full.samples.size(), min.samples.size()); ++i) {
     if (full.samples[i].tilt * kRadToDeg > 1.0 && min.samples[i].tilt * kRadToDeg > 1.0) {
       ++both;
-      same += std::fabs(wrapDeg((full.samples[i].tilt_dir - min.samples[i].tilt_dir) * kRadToDeg)) < 45.0;
+      same += std::fabs(wrapDeg((full.samples[i].tilt_dir - min.samples[i].tilt_dir) * kRadToDeg)) <
+              45.0;
     }
   }
   ASSERT_GT(both, 20u);
@@ -216,13 +219,16 @@ TEST(ThrustMethods, Method1KeepsAltitudeMethod2KeepsDirection) {
   const Flight rotate_pinv = fly(sc, variant(sc, "rotate_only"), {{"CA_METHOD", 0}});
   const double e_rot = altitude_rms(rotate), e_m1 = altitude_rms(m1), e_m2 = altitude_rms(m2);
   const double e_pinv = altitude_rms(rotate_pinv);
-  std::printf("altitude rms error on the first leg: rotate %.3f m (pinv+clip %.3f m), method1 %.3f m, "
-              "method2 %.3f m\n", e_rot, e_pinv, e_m1, e_m2);
-  // Our allocation already protects body-z thrust, so rotate-only is close; Method 1 is still better,
-  // and clearly so against clipping.
+  std::printf(
+      "altitude rms error on the first leg: rotate %.3f m (pinv+clip %.3f m), method1 %.3f m, "
+      "method2 %.3f m\n",
+      e_rot, e_pinv, e_m1, e_m2);
+  // Our allocation already protects body-z thrust, so rotate-only is close; Method 1 is still
+  // better, and clearly so against clipping.
   EXPECT_LT(e_m1, e_rot);
   EXPECT_LT(e_m1, 0.9 * e_pinv);
-  EXPECT_LT(m1.result.summary.saturationFraction(), 0.5 * rotate.result.summary.saturationFraction());
+  EXPECT_LT(m1.result.summary.saturationFraction(),
+            0.5 * rotate.result.summary.saturationFraction());
 
   // Direction error: angle between the vehicle's acceleration (finite difference of the logged
   // velocity) and the commanded one, (F_des - F_hov) g / F_hov, where the command is above 1 m/s^2.
@@ -252,15 +258,16 @@ TEST(ThrustMethods, Method1KeepsAltitudeMethod2KeepsDirection) {
   };
   const double d_rot = direction_error_deg(rotate), d_m1 = direction_error_deg(m1),
                d_m2 = direction_error_deg(m2);
-  std::printf("mean acceleration direction error: rotate %.1f deg, method1 %.1f deg, method2 %.1f deg\n",
-              d_rot, d_m1, d_m2);
+  std::printf(
+      "mean acceleration direction error: rotate %.1f deg, method1 %.1f deg, method2 %.1f deg\n",
+      d_rot, d_m1, d_m2);
   EXPECT_LT(d_m2, 0.5 * d_m1);
   EXPECT_LT(d_m2, 0.5 * d_rot);
   // Clipping keeps lateral thrust by giving up vertical thrust where the lateral limit is low. The
-  // first leg heads 26.6 deg (yaw 0), near the worst direction 0 deg (20.7 N at hover; clipping then
-  // loses 3.6-4.6 N of vertical thrust), the return leg 206.6 deg, near a vertex (22.2 N, none lost).
-  // So clipping climbs late on the first leg (its altitude error above) and reaches the first
-  // waypoint last of all, later than Method 1 by more than Method 1's whole first leg.
+  // first leg heads 26.6 deg (yaw 0), near the worst direction 0 deg (20.7 N at hover; clipping
+  // then loses 3.6-4.6 N of vertical thrust), the return leg 206.6 deg, near a vertex (22.2 N, none
+  // lost). So clipping climbs late on the first leg (its altitude error above) and reaches the
+  // first waypoint last of all, later than Method 1 by more than Method 1's whole first leg.
   const auto& clip_reached = rotate_pinv.result.summary.waypointReachedS();
   ASSERT_TRUE(clip_reached[0].has_value());
   for (const Flight* f : {&rotate, &m1, &m2}) {

@@ -12,8 +12,8 @@ using fullact::sim::Vec3d;
 
 namespace {
 
-ScenarioWaypoint point(double x, double y, double z, double yaw_deg, double acceptance,
-                       double hold, double timeout = 0.0) {
+ScenarioWaypoint point(double x, double y, double z, double yaw_deg, double acceptance, double hold,
+                       double timeout = 0.0) {
   ScenarioWaypoint w;
   w.position = {x, y, z};
   w.yaw_deg = yaw_deg;
@@ -55,7 +55,7 @@ TEST(Sequencer, WaypointsWaitForFlightThenAcceptHoldAndMoveOn) {
   s = seq.update(3.0, at_first, true);  // within 0.5 m: reached at 3.0 s
   EXPECT_EQ(s.reached, 0);
   s = seq.update(4.999, at_first, true);  // held 1.999 s of 2
-  EXPECT_EQ(s.reached, -1);                // reported once
+  EXPECT_EQ(s.reached, -1);               // reported once
   EXPECT_EQ(seq.index(), 0u);
   s = seq.update(5.0, far, true);  // 2 s after reaching: held, even though it drifted away
   EXPECT_EQ(seq.index(), 1u);
@@ -90,8 +90,8 @@ TEST(Sequencer, TimeoutMovesOnFromAPointNeverReached) {
 
 TEST(Sequencer, ParameterChangesFallDueInTimeOrderWhetherFlyingOrNot) {
   Sequencer seq;
-  seq.setParameterChanges({change(2.0, "B", 2), change(1.0, "A", 1), change(2.0, "C", 3),
-                           change(0.0, "Z", 0)});
+  seq.setParameterChanges(
+      {change(2.0, "B", 2), change(1.0, "A", 1), change(2.0, "C", 3), change(0.0, "Z", 0)});
   ASSERT_EQ(seq.parameterChanges().size(), 4u);
   EXPECT_EQ(seq.parameterChanges()[0].name, "Z");
   EXPECT_EQ(seq.parameterChanges()[1].name, "A");

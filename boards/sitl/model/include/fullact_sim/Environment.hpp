@@ -1,6 +1,7 @@
-// What the vehicle flies in: gravity, wind (steady + Dryden turbulence + discrete gusts), the ground,
-// vertical walls, injected wrenches, rotor failures and the noise on the state the controller sees.
-// Everything random comes from seeded generators, so a scenario and a seed fix the whole run.
+// What the vehicle flies in: gravity, wind (steady + Dryden turbulence + discrete gusts), the
+// ground, vertical walls, injected wrenches, rotor failures and the noise on the state the
+// controller sees. Everything random comes from seeded generators, so a scenario and a seed fix the
+// whole run.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +17,8 @@ namespace fullact::sim {
 class GaussianRng {
  public:
   explicit GaussianRng(uint64_t seed) : engine_(seed) {}
-  double next();                 // N(0, 1)
-  double uniformOpen();          // U(0, 1), never 0 nor 1
+  double next();         // N(0, 1)
+  double uniformOpen();  // U(0, 1), never 0 nor 1
 
  private:
   std::mt19937_64 engine_;
@@ -28,16 +29,16 @@ class GaussianRng {
 // Derives independent stream seeds from one scenario seed (splitmix64 finaliser).
 uint64_t deriveSeed(uint64_t seed, uint64_t stream);
 
-// Dryden turbulence (MIL-F-8785C forms) as frozen turbulence carried past the vehicle at `airspeed`.
-// Axes: u along the horizontal mean wind (north when there is none), v horizontal to its right,
-// w down. Shaping filters: u  sigma_u sqrt(2 T_u) / (1 + T_u s),
+// Dryden turbulence (MIL-F-8785C forms) as frozen turbulence carried past the vehicle at
+// `airspeed`. Axes: u along the horizontal mean wind (north when there is none), v horizontal to
+// its right, w down. Shaping filters: u  sigma_u sqrt(2 T_u) / (1 + T_u s),
 //                          v,w sigma sqrt(T) (1 + sqrt(3) T s) / (1 + T s)^2,  T = L / airspeed,
 // driven by unit-intensity white noise. The continuous process is sampled exactly (no
 // approximation of the filter), so each component's variance is sigma^2 at any time step.
 struct DrydenTurbulence {
-  Vec3d sigma{0.0, 0.0, 0.0};      // m/s, intensities (u, v, w); all zero = no turbulence
+  Vec3d sigma{0.0, 0.0, 0.0};        // m/s, intensities (u, v, w); all zero = no turbulence
   Vec3d length{200.0, 200.0, 50.0};  // m, scale lengths L_u, L_v, L_w
-  double airspeed{0.0};           // m/s carrying the turbulence; <= 0: |steady wind|, at least 1 m/s
+  double airspeed{0.0};  // m/s carrying the turbulence; <= 0: |steady wind|, at least 1 m/s
 
   // MIL-F-8785C low-altitude model at height h [m] above ground with the wind speed w20 [m/s]
   // measured at 20 ft (6.1 m): L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2 (h in ft),
@@ -49,8 +50,8 @@ struct DrydenTurbulence {
 // Discrete gust, 1-cosine pulse: v(t) = peak (1 - cos(2 pi (t - start) / duration)) / 2 for
 // start <= t <= start + duration, else 0 (peak reached at mid-duration).
 struct Gust {
-  double start{0.0};     // s
-  double duration{1.0};  // s
+  double start{0.0};          // s
+  double duration{1.0};       // s
   Vec3d peak{0.0, 0.0, 0.0};  // m/s, NED
 };
 
@@ -60,8 +61,8 @@ struct WindDesc {
   std::vector<Gust> gusts;
 };
 
-// Wind field at the vehicle. step() advances the turbulence by dt; velocity(t) adds the steady part,
-// the turbulence held since the last step and the gusts evaluated at t.
+// Wind field at the vehicle. step() advances the turbulence by dt; velocity(t) adds the steady
+// part, the turbulence held since the last step and the gusts evaluated at t.
 class Wind {
  public:
   Wind(const WindDesc& desc, double dt, uint64_t seed);
@@ -95,15 +96,15 @@ class Wind {
   Vec3d base_{0.0, 0.0, 0.0};
 };
 
-// Vertical wall: the plane through `point` with horizontal unit `normal` pointing into the free side.
-// Only the vehicle's contact point touches it: spring-damper normal force (never pulling) and Coulomb
-// friction opposing the contact point's sliding velocity.
+// Vertical wall: the plane through `point` with horizontal unit `normal` pointing into the free
+// side. Only the vehicle's contact point touches it: spring-damper normal force (never pulling) and
+// Coulomb friction opposing the contact point's sliding velocity.
 struct Wall {
   Vec3d point{0.0, 0.0, 0.0};    // m, NED
   Vec3d normal{-1.0, 0.0, 0.0};  // into the free side, horizontal
-  double stiffness{5000.0};     // N/m
-  double damping{50.0};         // N/(m/s)
-  double friction{0.3};         // Coulomb coefficient mu
+  double stiffness{5000.0};      // N/m
+  double damping{50.0};          // N/(m/s)
+  double friction{0.3};          // Coulomb coefficient mu
 };
 
 // Flat ground at z = height (NED, so the free side is z < height). The vehicle rests on it when the
@@ -121,7 +122,8 @@ struct WrenchInjection {
   Vec3d torque{0.0, 0.0, 0.0};  // N m, body FRD
 };
 
-// From `time` on, rotor `rotor` produces `efficiency` times its thrust and drag torque (0 = stopped).
+// From `time` on, rotor `rotor` produces `efficiency` times its thrust and drag torque (0 =
+// stopped).
 struct RotorFailure {
   int rotor{0};
   double time{0.0};

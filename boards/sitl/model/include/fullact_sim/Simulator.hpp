@@ -1,7 +1,7 @@
-// 6-DoF multirotor plant for the SITL: rigid body with quaternion attitude integrated by RK4, rotors
-// with first-order speed dynamics behind an ESC that linearises thrust, body drag in the wind, ground
-// and wall contact, injected wrenches, rotor failures, sensor noise. Deterministic: the same
-// description, seed and command sequence give bit-identical states.
+// 6-DoF multirotor plant for the SITL: rigid body with quaternion attitude integrated by RK4,
+// rotors with first-order speed dynamics behind an ESC that linearises thrust, body drag in the
+// wind, ground and wall contact, injected wrenches, rotor failures, sensor noise. Deterministic:
+// the same description, seed and command sequence give bit-identical states.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -18,8 +18,8 @@ namespace fullact::sim {
 using Quatd = Eigen::Quaterniond;
 using Commands = std::array<double, kMaxRotors>;
 
-// Rigid-body state: NED position and velocity of the centre of mass, attitude body -> NED (Hamilton),
-// body rates FRD.
+// Rigid-body state: NED position and velocity of the centre of mass, attitude body -> NED
+// (Hamilton), body rates FRD.
 struct State {
   Vec3d position{0.0, 0.0, 0.0};
   Vec3d velocity{0.0, 0.0, 0.0};
@@ -29,27 +29,27 @@ struct State {
 
 // Breakdown of what acts on the body, evaluated at one instant.
 struct Forces {
-  Vec3d rotor_force{0.0, 0.0, 0.0};      // N, body: sum of rotor thrusts
-  Vec3d rotor_torque{0.0, 0.0, 0.0};     // N m, body: thrust moments and drag torques
-  Vec3d drag_force{0.0, 0.0, 0.0};       // N, NED
-  Vec3d drag_torque{0.0, 0.0, 0.0};      // N m, body
-  Vec3d contact_force{0.0, 0.0, 0.0};    // N, NED: walls
-  Vec3d contact_torque{0.0, 0.0, 0.0};   // N m, body: walls
-  Vec3d ground_force{0.0, 0.0, 0.0};     // N, NED: reaction holding a landed vehicle
-  Vec3d external_force{0.0, 0.0, 0.0};   // N, NED: injected
-  Vec3d external_torque{0.0, 0.0, 0.0};  // N m, body: injected
-  Vec3d acceleration{0.0, 0.0, 0.0};     // m/s^2, NED, including gravity
+  Vec3d rotor_force{0.0, 0.0, 0.0};           // N, body: sum of rotor thrusts
+  Vec3d rotor_torque{0.0, 0.0, 0.0};          // N m, body: thrust moments and drag torques
+  Vec3d drag_force{0.0, 0.0, 0.0};            // N, NED
+  Vec3d drag_torque{0.0, 0.0, 0.0};           // N m, body
+  Vec3d contact_force{0.0, 0.0, 0.0};         // N, NED: walls
+  Vec3d contact_torque{0.0, 0.0, 0.0};        // N m, body: walls
+  Vec3d ground_force{0.0, 0.0, 0.0};          // N, NED: reaction holding a landed vehicle
+  Vec3d external_force{0.0, 0.0, 0.0};        // N, NED: injected
+  Vec3d external_torque{0.0, 0.0, 0.0};       // N m, body: injected
+  Vec3d acceleration{0.0, 0.0, 0.0};          // m/s^2, NED, including gravity
   Vec3d angular_acceleration{0.0, 0.0, 0.0};  // rad/s^2, body
-  Vec3d specific_force{0.0, 0.0, 0.0};   // m/s^2, body: what an accelerometer measures
-  Vec3d wind{0.0, 0.0, 0.0};             // m/s, NED air velocity at the vehicle
+  Vec3d specific_force{0.0, 0.0, 0.0};        // m/s^2, body: what an accelerometer measures
+  Vec3d wind{0.0, 0.0, 0.0};                  // m/s, NED air velocity at the vehicle
 };
 
 // Wall contact at one instant (the sum over walls; `wall` is the first wall touched, -1 for none).
 struct ContactInfo {
   bool in_contact{false};
   int wall{-1};
-  double penetration{0.0};   // m, deepest
-  double normal_force{0.0};  // N, sum of normal force magnitudes
+  double penetration{0.0};              // m, deepest
+  double normal_force{0.0};             // N, sum of normal force magnitudes
   Vec3d friction_force{0.0, 0.0, 0.0};  // N, NED
   Vec3d point{0.0, 0.0, 0.0};           // m, NED position of the contact point
 };
@@ -105,8 +105,8 @@ class Simulator {
   // Forces and contact at the current state, time and rotor speeds, without stepping.
   Forces evaluate(ContactInfo* contact = nullptr) const;
 
-  // The state the controller sees: the true state plus seeded Gaussian noise (EnvironmentDesc::noise).
-  // Each call draws new noise from the noise stream.
+  // The state the controller sees: the true state plus seeded Gaussian noise
+  // (EnvironmentDesc::noise). Each call draws new noise from the noise stream.
   State measuredState();
   Vec3d windVelocity() const { return wind_.velocity(time()); }
 

@@ -1,5 +1,6 @@
 // Description of the simulated vehicle: rigid body and rotors, in double precision (host code).
-// Conventions as the flight library (docs/design.md, "Conventions"): body FRD, positions from the centre of mass.
+// Conventions as the flight library (docs/design.md, "Conventions"): body FRD, positions from the
+// centre of mass.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,13 +27,13 @@ constexpr double kPi = 3.14159265358979323846;
 struct RotorDesc {
   Vec3d position{0.0, 0.0, 0.0};  // m, body FRD
   Vec3d axis{0.0, 0.0, -1.0};     // thrust direction, body FRD, unit length
-  double kf{0.0};                // N/(rad/s)^2
-  double km{0.0};                // m, drag torque per newton of thrust, sign = spin direction
-  double w_max{0.0};             // rad/s at command 1
-  double w_min{0.0};             // rad/s, idle speed for any nonzero command (0 for none)
-  double tau_up{0.01};           // s, first-order time constant while speeding up
-  double tau_down{0.01};         // s, while slowing down
-  bool bidirectional{false};     // commands in [-1, 1], reverse thrust for negative ones
+  double kf{0.0};                 // N/(rad/s)^2
+  double km{0.0};                 // m, drag torque per newton of thrust, sign = spin direction
+  double w_max{0.0};              // rad/s at command 1
+  double w_min{0.0};              // rad/s, idle speed for any nonzero command (0 for none)
+  double tau_up{0.01};            // s, first-order time constant while speeding up
+  double tau_down{0.01};          // s, while slowing down
+  bool bidirectional{false};      // commands in [-1, 1], reverse thrust for negative ones
 
   // Steady thrust at command 1: the controller's CA_ROTORn_CT.
   double maxThrust() const { return kf * w_max * w_max; }
@@ -41,11 +42,11 @@ struct RotorDesc {
 };
 
 struct VehicleDesc {
-  double mass{1.0};                          // kg
-  Mat3d inertia{Mat3d::Identity()};            // kg m^2, body frame about the centre of mass
-  double drag_linear{0.0};                   // N/(m/s), force -k (v - v_wind)
-  double drag_angular{0.0};                  // N m/(rad/s), torque -k w
-  Vec3d contact_point{0.0, 0.0, 0.0};         // m, body FRD: the point that touches walls (rod tip)
+  double mass{1.0};                    // kg
+  Mat3d inertia{Mat3d::Identity()};    // kg m^2, body frame about the centre of mass
+  double drag_linear{0.0};             // N/(m/s), force -k (v - v_wind)
+  double drag_angular{0.0};            // N m/(rad/s), torque -k w
+  Vec3d contact_point{0.0, 0.0, 0.0};  // m, body FRD: the point that touches walls (rod tip)
   std::vector<RotorDesc> rotors;
 };
 
