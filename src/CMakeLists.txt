@@ -48,6 +48,7 @@ endif()
 fullact_add_module(lateral_limit SOURCES lateral_limit/LateralThrustLimit.cpp)
 fullact_add_module(position_control
   SOURCES position_control/PositionControl.cpp position_control/PositionControlConfig.cpp
+          position_control/PushLimit.cpp
   DEPENDS parameters)
 fullact_add_module(attitude_setpoint
   SOURCES attitude_setpoint/AttitudeSetpointGenerator.cpp

@@ -16,6 +16,7 @@ void readParams(const ParameterStore& store, AttitudeSetpointParams& out) {
   out.roll = deg2rad(store.getFloat(ParamId::FA_ROLL));
   out.pitch = deg2rad(store.getFloat(ParamId::FA_PITCH));
   out.switch_rate = deg2rad(store.getFloat(ParamId::FA_SW_RATE));
+  out.guard = store.getBool(ParamId::FA_GUARD);
 }
 
 Result configure(AttitudeSetpointGenerator& module, const ParameterStore& store) {

@@ -1,6 +1,7 @@
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 
 #include <cfloat>
+#include <limits>
 
 namespace fullact {
 
@@ -160,10 +161,11 @@ Result AttitudeSetpointGenerator::setParams(const AttitudeSetpointParams& params
   if (!r) {
     return r;
   }
-  const bool changed = params.strategy != params_.strategy ||
-                       params.tilt_angle != params_.tilt_angle ||
-                       params.tilt_direction != params_.tilt_direction ||
-                       params.roll != params_.roll || params.pitch != params_.pitch;
+  // Switching the guard off drops its deviation: a change like any other, made bumpless.
+  const bool changed =
+      params.strategy != params_.strategy || params.tilt_angle != params_.tilt_angle ||
+      params.tilt_direction != params_.tilt_direction || params.roll != params_.roll ||
+      params.pitch != params_.pitch || params.guard != params_.guard;
   params_ = params;
   pre_ = precompute(params_);
   if (changed && have_last_) {
@@ -191,10 +193,95 @@ void AttitudeSetpointGenerator::reset() {
   have_last_ = false;
   transition_ = false;
   last_q_ = Quat::Identity();
+  guard_angle_ = 0.f;
+}
+
+Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInput& in,
+                                      float* deviation) {
+  // docs/strategies.md, "Feasibility guard": the thrust axis t_p of the prescribed attitude turns
+  // toward the holding thrust F about t_p x F until the lateral part of F in the body fits the
+  // limit, i.e. until the angle between them is mu, with sin(mu) = F_lmax / |F|. That rotation
+  // keeps the lateral direction in the body, so the limit is looked up in that direction only. The
+  // manoeuvre beyond F is the thrust method's to bound, as the paper has it.
+  const Vec3& f_ned = in.thrust_hold_ned.allFinite() ? in.thrust_hold_ned : in.thrust_ned;
+  const float f = f_ned.norm();
+  const Vec3 t_p = q_p * Vec3(0.f, 0.f, -1.f);
+  const Vec3 c = t_p.cross(f_ned);
+  const float c_n = c.norm();
+  float want = 0.f;
+  if (f > 1e-6f) {
+    const Vec3 fb = q_p.conjugate() * f_ned;
+    if (limit_ == nullptr || !limit_->admits(fb)) {
+      float sin_mu = 0.f;
+      if (limit_ != nullptr) {
+        // One fixed-point pass on the normal thrust, as minimum-tilt does.
+        const Vec2 lat(fb.x(), fb.y());
+        const float l0 = std::fmin(limit_->maxLateral(lat, f), f);
+        sin_mu = std::fmin(limit_->maxLateral(lat, std::sqrt(f * f - l0 * l0)) / f, 1.f);
+      }
+      want = std::fmax(std::atan2(c_n, t_p.dot(f_ned)) - std::asin(sin_mu), 0.f);
+    }
+  }
+  if (c_n > 1e-6f * f) {
+    guard_axis_ = c / c_n;  // (kept when F_des is along t_p: the deviation then only decays)
+  }
+  const float step = params_.switch_rate * in.dt;
+  guard_angle_ = clampf(want, guard_angle_ - step, guard_angle_ + step);
+  if (!(guard_angle_ > 0.f)) {
+    guard_angle_ = 0.f;
+    *deviation = 0.f;
+    return q_p;
+  }
+  // Never past the thrust direction itself (it may have come closer since the last update).
+  const float angle = std::fmin(guard_angle_, std::atan2(c_n, t_p.dot(f_ned)));
+  *deviation = angle;
+  return (Quat(Eigen::AngleAxisf(angle, guard_axis_)) * q_p).normalized();
+}
+
+void AttitudeSetpointGenerator::checkHoverEnvelope(float hover_thrust) {
+  beyond_hover_ = false;
+  if (limit_ == nullptr || !(hover_thrust > 0.f)) {
+    return;
+  }
+  const Vec3 hover(0.f, 0.f, -hover_thrust);
+  if (params_.strategy == AttitudeStrategy::FixedAttitude) {
+    // The heading does not change the body thrust of a vertical F_des.
+    beyond_hover_ = !limit_->admits(pre_.roll_pitch.conjugate() * hover);
+  } else if (params_.strategy == AttitudeStrategy::FixedTilt) {
+    // The tilt direction is fixed in NED, so its direction in the body turns with the heading.
+    for (int k = 0; k < 24 && !beyond_hover_; ++k) {
+      const float yaw = deg2rad(15.f * static_cast<float>(k));
+      beyond_hover_ =
+          !limit_->admits(attitudeFromBodyZ(pre_.fixed_tilt_z, yaw).conjugate() * hover);
+    }
+  }
+}
+
+float AttitudeSetpointGenerator::horizontalCapacity(const AttitudeSetpointInput& in) const {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  AttitudeStrategy s = params_.strategy;
+  const Vec3& f_ned = in.thrust_ned;
+  const Vec2 f_xy(f_ned.x(), f_ned.y());
+  const float h = f_xy.norm();
+  if (!fully_actuated_ || s == AttitudeStrategy::FullTilt || !(h > 1e-6f) || !f_ned.allFinite()) {
+    return kInf;
+  }
+  const Quat q = (s == AttitudeStrategy::MinimumTilt || s == AttitudeStrategy::ZeroTilt)
+                     ? quatFromYaw(in.yaw)
+                     : target(params_, pre_, in, limit_);
+  // F(k) = (k d, F_z) with d the demand's horizontal direction, in the body: a + k b.
+  const Vec3 a = q.conjugate() * Vec3(0.f, 0.f, f_ned.z());
+  const Vec3 b = q.conjugate() * Vec3(f_xy.x() / h, f_xy.y() / h, 0.f);
+  const Vec3 fb = a + h * b;
+  const float l_max = limit_ == nullptr ? 0.f : limit_->maxLateral(Vec2(fb.x(), fb.y()), -fb.z());
+  return std::fmax(largestScaleWithin(Vec2(a.x(), a.y()), Vec2(b.x(), b.y()), l_max, kInf), 0.f);
 }
 
 AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& in) {
   AttitudeSetpoint out;
+  if (beyond_hover_) {
+    out.flags |= kAttBeyondHover;
+  }
   AttitudeSetpointParams p = params_;
   if (!fully_actuated_ && p.strategy != AttitudeStrategy::FullTilt) {
     p.strategy = AttitudeStrategy::FullTilt;
@@ -202,8 +289,9 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
   }
   out.strategy = p.strategy;
 
-  const bool valid = isFinite(in.thrust_ned) && std::isfinite(in.yaw) && isUnitQuat(in.q_current) &&
-                     std::isfinite(in.dt) && in.dt >= 0.f &&
+  const bool hold_ok = in.thrust_hold_ned.allFinite() || in.thrust_hold_ned.hasNaN();
+  const bool valid = isFinite(in.thrust_ned) && hold_ok && std::isfinite(in.yaw) &&
+                     isUnitQuat(in.q_current) && std::isfinite(in.dt) && in.dt >= 0.f &&
                      (p.strategy != AttitudeStrategy::FullPose || isUnitQuat(in.q_pose));
   if (!valid) {
     out.flags |= kAttInputInvalid;
@@ -218,7 +306,15 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
       out.q = quatFromYaw(yaw);
     }
   } else {
-    const Quat q_target = target(p, pre_, in, limit_, &out.flags);
+    Quat q_target = target(p, pre_, in, limit_, &out.flags);
+    if (p.guard && prescribesAttitude(p.strategy)) {
+      q_target = guard(q_target, in, &out.guard_deviation);
+      if (out.guard_deviation > 0.f) {
+        out.flags |= kAttGuardActive;
+      }
+    } else {
+      guard_angle_ = 0.f;
+    }
     if (have_last_ && p.strategy != last_strategy_) {
       transition_ = true;
     }

@@ -58,6 +58,7 @@ Result FlightController::applyGeometry() {
   }
   if (r) {
     attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
+    attitude_generator_.checkHoverEnvelope(config_.position.hover_thrust);
     geometry_pending_ = false;
   }
   return r;
@@ -94,6 +95,7 @@ Result FlightController::applyParameters() {
     }
     attitude_generator_.setLateralLimit(active_limit_);
     thrust_generator_.setLateralLimit(active_limit_);
+    attitude_generator_.checkHoverEnvelope(c.position.hover_thrust);
   }
   // Geometry: recomputed only on the ground (it solves many LPs), else deferred to the next disarm.
   if (airframe_.geometryChanged(params_)) {
@@ -183,6 +185,11 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   position_control_.setState(s);
   const TrajectorySetpoint sp = commander_.update(dt, state, s.yaw);
   position_control_.setInputSetpoint(sp);
+  AttitudeSetpointInput last;  // the last demand, for what the strategy can push without tilting
+  last.thrust_ned = thrust_ned_;
+  last.yaw = yaw_sp_;
+  last.q_pose = pose_sp_;
+  position_control_.setHorizontalCapacity(attitude_generator_.horizontalCapacity(last));
   failsafe_active_ = !position_control_.update(dt);
   if (failsafe_active_) {
     position_control_.setInputSetpoint(failsafeSetpoint(state.velocity, sp.yaw));
@@ -203,6 +210,7 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
 void FlightController::runAttitude(float dt, const VehicleState& state) {
   AttitudeSetpointInput in;
   in.thrust_ned = thrust_ned_;
+  in.thrust_hold_ned = position_control_.holdThrust();
   in.yaw = yaw_sp_;
   in.q_current = state.attitude;
   in.q_pose = pose_sp_;
@@ -212,6 +220,15 @@ void FlightController::runAttitude(float dt, const VehicleState& state) {
   // rate only).
   out_.thrust_sp = thrust_generator_.update(thrust_ned_, out_.attitude_sp.q, state.attitude);
   thrust_body_sp_ = out_.thrust_sp.thrust_body;
+  // Anti-windup: only a cut no tilt can undo counts (a prescribed attitude with the guard off held
+  // against the lateral limit); every other shortfall is for the integrator to ask past.
+  const AttitudeStrategy s = out_.attitude_sp.strategy;
+  const bool held = prescribesAttitude(s) && !attitude_generator_.params().guard;
+  const Quat& q_proj = thrust_generator_.params().projection == ProjectionAxes::Current
+                           ? state.attitude
+                           : out_.attitude_sp.q;
+  position_control_.setProducedHorizontalThrust(held ? Vec2((q_proj * thrust_body_sp_).head<2>())
+                                                     : Vec2(kNaN, kNaN));
   if (!attitude_control_.setAttitudeSetpoint(out_.attitude_sp.q, yawspeed_sp_)) {
     out_.flags |= kFcSetpointInvalid;  // (the generator never emits one: the previous is kept)
   }
@@ -222,9 +239,6 @@ void FlightController::runRate(float dt, const VehicleState& state) {
   const Vec3& ang_accel = angular_acceleration_.update(dt, state.body_rates);
   const Vec3 torque = rate_control_.update(state.body_rates, rate_sp_, ang_accel, dt, false);
   const AllocationOutput a = allocator_.allocate(torque, thrust_body_sp_);
-  // What the rotors will really push horizontally, for the position controller's anti-windup.
-  const Vec3 produced_ned = state.attitude * a.thrust_achieved;
-  position_control_.setProducedHorizontalThrust(produced_ned.head<2>());
   rate_control_.setSaturationStatus(torqueSaturation(a));
   out_.u = a.u;
   out_.count = a.count;
@@ -279,6 +293,7 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
     }
   }
   if (failsafe_active_) out_.flags |= kFcSetpointInvalid;
+  if (position_control_.pushLimited()) out_.flags |= kFcPushLimited;
   if (att_loop_.due(time_us, rate_tolerance_us_, &dt)) {
     runAttitude(dt, state);
     out_.flags |= kFcRanAttitude;

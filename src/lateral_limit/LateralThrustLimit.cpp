@@ -125,4 +125,38 @@ float LateralThrustLimit::minOverDirections(float normal) const {
   return lerpAt(min_by_level_, j0, nj - static_cast<float>(j0));
 }
 
+bool LateralThrustLimit::admits(const Vec3& thrust_body, float rel_tol) const {
+  const Vec2 lateral(thrust_body.x(), thrust_body.y());
+  const float normal = -thrust_body.z();
+  if (!(normal >= 0.f)) {
+    return false;
+  }
+  return lateral.norm() <= maxLateral(lateral, normal) * (1.f + rel_tol) + 1e-7f;
+}
+
+float LateralThrustLimit::holdableTilt(float body_direction, float thrust) const {
+  if (!std::isfinite(body_direction) || !(thrust > 0.f)) {
+    return 0.f;
+  }
+  // The limit is not monotonic in the normal thrust everywhere, so the first tilt that no longer
+  // holds is found by a 1 deg scan and then bisected, not by bisection over the whole range.
+  auto holds = [&](float tilt) {
+    return thrust * std::sin(tilt) <= maxLateral(body_direction, thrust * std::cos(tilt));
+  };
+  const float step = deg2rad(1.f);
+  float lo = 0.f;
+  while (lo + step <= kPi / 2.f && holds(lo + step)) {
+    lo += step;
+  }
+  if (lo + step > kPi / 2.f) {
+    return kPi / 2.f;
+  }
+  float hi = lo + step;
+  for (int i = 0; i < 16; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace fullact

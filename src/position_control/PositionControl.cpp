@@ -253,6 +253,11 @@ void PositionControl::velocityControl(float dt) {
   if (params_.tilt_max < kPi / 2.f - 1e-3f) {
     thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
   }
+  // Bounded push: held still against an obstacle, no more than the strategy gives without tilting.
+  const float push_max =
+      push_.update(dt, states_.position.head<2>(), vel_sp_.head<2>(), states_.velocity.head<2>(),
+                   std::fmin(thr_xy_norm, thr_xy_max), capacity_);
+  thr_xy_max = std::fmin(thr_xy_max, push_max);
   if (thr_xy_norm > thr_xy_max) {
     const Vec2 limited = thr_xy * (thr_xy_max / thr_xy_norm);
     thr_sp_.x() = limited.x();

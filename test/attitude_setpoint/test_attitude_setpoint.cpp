@@ -356,6 +356,7 @@ TEST(AttitudeSetpointSwitching, StrategyChangeIsRateLimitedAndConverges) {
   AttitudeSetpointGenerator gen;
   AttitudeSetpointParams p = withStrategy(AttitudeStrategy::FullTilt);
   p.switch_rate = deg2rad(30.f);
+  p.guard = false;  // (no lateral limit here: the guard would tilt zero-tilt all the way)
   ASSERT_TRUE(gen.setParams(p).ok);
   AttitudeSetpointInput in;
   in.thrust_ned = Vec3(0.25f, -0.1f, -0.5f);  // full-tilt leans about 28 deg

@@ -73,6 +73,11 @@ const std::vector<Column>& columns() {
                  [](const LogSample& s) { return static_cast<double>(s.waypoint_index); }});
     addVec<3>(c, {"wind_x", "wind_y", "wind_z"}, &LogSample::wind);
     addVec<3>(c, {"contact_fx", "contact_fy", "contact_fz"}, &LogSample::contact_force);
+    c.push_back(
+        {"guard", ColKind::Int, [](const LogSample& s) { return s.guard_active ? 1.0 : 0.0; }});
+    c.push_back({"guard_dev", ColKind::Real, [](const LogSample& s) { return s.guard_deviation; }});
+    c.push_back({"push_limited", ColKind::Int,
+                 [](const LogSample& s) { return s.push_limited ? 1.0 : 0.0; }});
     return c;
   }();
   return cols;
@@ -125,6 +130,7 @@ struct FlightLog::Topics {
   int position_setpoint{-1};
   int status{-1};
   int sim{-1};
+  int envelope{-1};
 };
 
 FlightLog::FlightLog() = default;
@@ -225,6 +231,9 @@ bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
           u8("attitude_strategy"), u8("thrust_strategy"), boolean("lateral_thrust_bounded"),
           boolean("saturated")}},
         {"fullact_sim", {u64("timestamp"), f32("wind", 3), f32("contact_force", 3)}},
+        {"fullact_envelope",
+         {u64("timestamp"), f32("guard_deviation"), boolean("guard_active"),
+          boolean("push_limited")}},
     };
     for (const auto& f : formats) {
       if (!w.addFormat(f.first, f.second, error)) {
@@ -259,7 +268,8 @@ bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
                   &t.angular_velocity, &t.attitude_setpoint,
                   &t.thrust_setpoint,  &t.torque_setpoint,
                   &t.motors,           &t.position_setpoint,
-                  &t.status,           &t.sim};
+                  &t.status,           &t.sim,
+                  &t.envelope};
     for (size_t i = 0; i < formats.size(); ++i) {
       *ids[i] = w.addSubscription(formats[i].first, 0, error);
       if (*ids[i] < 0) {
@@ -339,7 +349,13 @@ bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
   r.u64(ts);
   putArray(r, s.wind);
   putArray(r, s.contact_force);
-  return w.writeData(t.sim, r, error);
+  if (!w.writeData(t.sim, r, error)) return false;
+
+  r.clear();
+  r.u64(ts);
+  r.f32(static_cast<float>(s.guard_deviation));
+  r.boolean(s.guard_active).boolean(s.push_limited);
+  return w.writeData(t.envelope, r, error);
 }
 
 bool FlightLog::write(const LogSample& sample, std::string& error) {

@@ -46,6 +46,9 @@ struct LogSample {
   bool saturated{false};          // the allocation could not meet the demand (rotor limits hit)
   double lat_thrust{0};           // normalized, magnitude of the body-lateral thrust setpoint
   std::array<double, 3> f_des{};  // normalized, desired thrust F_des^I (NED, gravity included)
+  bool guard_active{false};       // the feasibility guard is turning the prescribed attitude
+  double guard_deviation{0};      // rad, by how much
+  bool push_limited{false};       // the bounded push holds the horizontal thrust down
 
   // Position controller setpoint (NaN components: not controlled).
   std::array<double, 3> pos_sp{kNaN, kNaN, kNaN};  // m, NED

@@ -78,6 +78,9 @@ void Summary::add(const LogSample& s) {
   if (s.saturated) {
     ++saturated_;
   }
+  guarded_ += s.guard_active ? 1u : 0u;
+  push_limited_ += s.push_limited ? 1u : 0u;
+  max_guard_deviation_deg_ = std::fmax(max_guard_deviation_deg_, s.guard_deviation * kRadToDeg);
   double sq = 0;
   bool any = false;
   for (size_t i = 0; i < 3; ++i) {
@@ -119,6 +122,12 @@ nlohmann::ordered_json Summary::toJson(const nlohmann::ordered_json& extra) cons
   j["final_pos"] = J::array({num(final_pos_[0]), num(final_pos_[1]), num(final_pos_[2])});
   j["max_lateral_thrust"] = flew ? num(max_lat_) : J(nullptr);
   j["saturation_fraction"] = num(saturationFraction());
+  // Flight envelope protection: how often and how far the guard turned a prescribed attitude, and
+  // how often the bounded push held the thrust down.
+  const double flying = static_cast<double>(flying_);
+  j["guard_fraction"] = flew ? num(static_cast<double>(guarded_) / flying) : J(nullptr);
+  j["guard_max_deviation_deg"] = flew ? num(max_guard_deviation_deg_) : J(nullptr);
+  j["push_limited_fraction"] = flew ? num(static_cast<double>(push_limited_) / flying) : J(nullptr);
   j["any_nonfinite"] = any_nonfinite_;
   j["sim_time_s"] = num(sim_time_s_);
   j["wall_time_s"] = num(wall_time_s_);

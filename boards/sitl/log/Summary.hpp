@@ -51,6 +51,9 @@ class Summary {
   size_t samples_{0};
   size_t flying_{0};
   size_t saturated_{0};
+  size_t guarded_{0};
+  size_t push_limited_{0};
+  double max_guard_deviation_deg_{0};
   size_t err_count_{0};
   double err_sq_sum_{0};
   double max_tilt_deg_{0};

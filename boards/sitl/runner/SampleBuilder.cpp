@@ -59,6 +59,9 @@ LogSample buildLogSample(uint64_t time_us, const PlantTruth& truth, FlightState 
   s.saturated = sat;
   s.lat_thrust = out.thrust_sp.lateral;
   s.f_des = toArr(out.thrust_ned);
+  s.guard_active = (out.attitude_sp.flags & kAttGuardActive) != 0;
+  s.guard_deviation = out.attitude_sp.guard_deviation;
+  s.push_limited = (out.flags & kFcPushLimited) != 0;
   if (target != nullptr) {
     s.pos_sp = target->position;
     s.pos_sp_yaw = degToRad(target->yaw_deg);

@@ -14,6 +14,8 @@ initial:
   in_air: true
 parameters:
   FA_ATT_MODE: 2          # zero-tilt: all horizontal force must come from lateral thrust
+  FA_GUARD: 0             # the paper's behaviour: the attitude never gives way, so the thrust
+                          # methods alone decide what is left of a demand beyond the limit
   MPC_XY_VEL_MAX: 15
   MPC_XY_P: 2.0
   MPC_XY_VEL_P_ACC: 5.0

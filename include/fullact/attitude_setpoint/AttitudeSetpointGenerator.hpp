@@ -32,6 +32,7 @@ struct AttitudeSetpointParams {
   float roll{0.f};            // FA_ROLL [rad], fixed-attitude phi_des, [-pi/2, pi/2]
   float pitch{0.f};           // FA_PITCH [rad], fixed-attitude theta_des, [-pi/2, pi/2]
   float switch_rate{deg2rad(30.f)};  // FA_SW_RATE [rad/s], > 0
+  bool guard{true};                  // FA_GUARD: prescribed attitudes give way when infeasible
 
   Result validate() const;
 };
@@ -41,7 +42,11 @@ void readParams(const ParameterStore& store, AttitudeSetpointParams& out);
 
 struct AttitudeSetpointInput {
   Vec3 thrust_ned{0.f, 0.f, 0.f};  // F_des^I, normalized, gravity compensated
-  float yaw{0.f};                  // psi_des [rad]
+  // The part of F_des^I that holds the vehicle where it is (hover thrust plus the position loop's
+  // integral term, i.e. gravity and the disturbances it has learnt), without the manoeuvre: what
+  // the feasibility guard checks (docs/strategies.md). NaN: F_des^I itself.
+  Vec3 thrust_hold_ned{kNaN, kNaN, kNaN};
+  float yaw{0.f};  // psi_des [rad]
   Quat q_current{Quat::Identity()};
   // Full-pose strategy only: the attitude of the 6-D setpoint. Ignored by the other strategies.
   Quat q_pose{Quat::Identity()};
@@ -55,7 +60,17 @@ enum AttitudeSetpointFlags : uint16_t {
   kAttUnderactuated = 1u << 2,       // airframe cannot make lateral thrust: forced to full-tilt
   kAttZeroThrust = 1u << 3,          // |F_des| ~ 0: level setpoint (PX4 behaviour)
   kAttMinTiltLateralOnly = 1u << 4,  // minimum-tilt demand fits the lateral limit: zero tilt
+  kAttGuardActive = 1u << 5,         // the prescribed attitude is giving way (guard_deviation > 0)
+  kAttBeyondHover = 1u << 6,  // warning: the fixed attitude cannot hold the hover thrust (the guard
+                              // takes care of it in flight; checkHoverEnvelope)
 };
+
+// Whether a strategy prescribes the attitude (rather than deriving it from the thrust): the ones
+// the feasibility guard watches.
+constexpr bool prescribesAttitude(AttitudeStrategy s) {
+  return s == AttitudeStrategy::ZeroTilt || s == AttitudeStrategy::FixedTilt ||
+         s == AttitudeStrategy::FixedAttitude || s == AttitudeStrategy::FullPose;
+}
 
 // The status angles are computed on demand: logging runs slower than the attitude loop, and the
 // five inverse trigonometric functions they take would cost more than the strategy itself.
@@ -63,6 +78,7 @@ struct AttitudeSetpoint {
   Quat q{Quat::Identity()};                               // attitude setpoint, body -> NED
   AttitudeStrategy strategy{AttitudeStrategy::FullTilt};  // strategy in force
   uint16_t flags{0};
+  float guard_deviation{0.f};  // [rad] rotation the guard applies to the prescribed attitude
 
   Vec3 euler() const { return eulerFromQuat(q); }  // roll, pitch, yaw (ZYX), for logging
   // Angle between the setpoint's z axis and down, and the direction (rad from North toward East) in
@@ -90,6 +106,19 @@ class AttitudeSetpointGenerator {
 
   AttitudeSetpoint update(const AttitudeSetpointInput& in);
 
+  // Checks whether the fixed strategies' parameters (fixed-tilt at any yaw, fixed-attitude) can
+  // hold `hover_thrust` within the lateral limit, and raises kAttBeyondHover in every output if
+  // not. The parameters are kept: in flight the guard gives way. Call after the parameters or the
+  // limit changed (start-up work: a few dozen table look-ups).
+  void checkHoverEnvelope(float hover_thrust);
+
+  // The horizontal thrust (normalized, NED) the strategy can give along the horizontal direction of
+  // `in.thrust_ned`, keeping its vertical component, at its own attitude: level for minimum-tilt
+  // and zero-tilt, the prescribed one for the fixed strategies and full-pose, before any guard.
+  // Full-tilt tilts for every demand: infinity. The position loop bounds a push that makes no
+  // progress to it.
+  float horizontalCapacity(const AttitudeSetpointInput& in) const;
+
   // What the fixed strategies need of their parameters, computed once per parameter change rather
   // than once per update: the fixed-tilt z axis and the fixed-attitude roll/pitch rotation.
   struct Precomputed {
@@ -116,6 +145,12 @@ class AttitudeSetpointGenerator {
   Precomputed pre_{};
   const LateralThrustLimit* limit_{nullptr};
   bool fully_actuated_{true};
+
+  // The guard's rotation of the prescribed attitude: angle (rate-limited) and NED axis.
+  Quat guard(const Quat& q_prescribed, const AttitudeSetpointInput& in, float* deviation);
+  float guard_angle_{0.f};
+  Vec3 guard_axis_{1.f, 0.f, 0.f};
+  bool beyond_hover_{false};
 
   Quat last_q_{Quat::Identity()};
   bool have_last_{false};

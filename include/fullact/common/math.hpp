@@ -53,6 +53,22 @@ constexpr const char* enumName(const char* const (&names)[N], int value) {
   return value >= 0 && static_cast<std::size_t>(value) < N ? names[value] : "unknown";
 }
 
+// The largest s in [0, s_max] with |b + s d| <= r, or -1 when even s = 0 is outside (|b| > r).
+inline float largestScaleWithin(const Vec2& b, const Vec2& d, float r, float s_max) {
+  const float c = b.squaredNorm() - r * r;
+  if (c > 0.f) {
+    return -1.f;
+  }
+  const float a = d.squaredNorm();
+  if (a < 1e-12f) {
+    return s_max;
+  }
+  // |b + s d|^2 = r^2 has roots of opposite sign (c <= 0): the positive one bounds s.
+  const float half_b = b.dot(d);
+  const float s = (-half_b + std::sqrt(half_b * half_b - a * c)) / a;
+  return s < s_max ? s : s_max;
+}
+
 inline float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 // Yaw rotation about the down axis.

@@ -49,9 +49,10 @@ enum FlightControllerFlags : uint32_t {
   kFcStateInvalid = 1u << 4,        // non-finite attitude or rates: previous commands held
   kFcGeometryPending = 1u << 5,     // CA_* changed while armed: applied at the next disarm
   kFcAllocationDegraded = 1u << 6,  // the allocation did not reach its optimum (allocation_status)
-  kFcRanPosition = 1u << 8,         // the position loop ran in this update
-  kFcRanAttitude = 1u << 9,         // the attitude loop ran in this update
-  kFcRanRate = 1u << 10,            // the rate loop ran in this update
+  kFcPushLimited = 1u << 7,  // held still against a push: horizontal thrust bounded (PushLimit)
+  kFcRanPosition = 1u << 8,  // the position loop ran in this update
+  kFcRanAttitude = 1u << 9,  // the attitude loop ran in this update
+  kFcRanRate = 1u << 10,     // the rate loop ran in this update
 };
 
 struct FlightControllerOutput {
@@ -112,6 +113,13 @@ class FlightController {
   const LateralThrustLimit& lateralLimit() const { return *active_limit_; }
   const PositionControl& positionControl() const { return position_control_; }
   const FlightControllerConfig& config() const { return config_; }  // the parameters in force
+
+  // The largest tilt (rad) the airframe holds at hover thrust when the lateral thrust it needs
+  // points along `body_direction` (rad, body x-y plane), from the lateral limit in force. A report
+  // for tools and ground stations (a few hundred table look-ups), not for the control loop.
+  float hoverTiltLimit(float body_direction) const {
+    return active_limit_->holdableTilt(body_direction, config_.position.hover_thrust);
+  }
 
  private:
   Result applyParameters();

@@ -48,6 +48,16 @@ class LateralThrustLimit {
   // interpolated: never above the true minimum of the interpolated table).
   float minOverDirections(float normal) const;
 
+  // Whether a body thrust (normalized, FRD) is within the limit: its lateral part no longer than
+  // the limit in its direction at its normal part. A thrust that points down is never within it.
+  bool admits(const Vec3& thrust_body, float rel_tol = 1e-5f) const;
+
+  // The largest tilt (rad) of the thrust axis from the vertical at which the airframe still holds
+  // `thrust` (normalized, straight up) when the lateral thrust it needs points along
+  // `body_direction` (rad, body x-y plane): the tilt where thrust sin(tilt) meets the limit at
+  // thrust cos(tilt), found by bisection. Start-up and reporting work, not for the control loop.
+  float holdableTilt(float body_direction, float thrust) const;
+
  private:
   float interpolateNormal(int dir_index, float normal_index) const;
 

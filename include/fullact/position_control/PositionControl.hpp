@@ -13,6 +13,7 @@
 #include "fullact/common/math.hpp"
 #include "fullact/common/topics.hpp"
 #include "fullact/parameters/Parameters.hpp"
+#include "fullact/position_control/PushLimit.hpp"
 
 namespace fullact {
 
@@ -64,12 +65,18 @@ class PositionControl {
 
   void setState(const PositionControlStates& states) { states_ = states; }
 
-  // The horizontal thrust (NED, normalized) the stages after this one actually produced in the last
-  // step: the Thrust Setpoint Generator bounds the lateral thrust and the allocation may cut it
-  // further, neither of which this controller sees. The tracking anti-windup treats whatever they
-  // did not produce as saturation, so the integrator does not wind up while pushing against a wall
-  // or a lateral limit. NaN (the default) means unknown: only this controller's own limits count.
+  // The horizontal thrust (NED, normalized) the stages after this one will deliver of the last
+  // demand when they cut it in a way no tilt can undo (a prescribed attitude held against the
+  // lateral limit with the guard off): the tracking anti-windup counts the rest as saturation, so
+  // the integrator does not wind up against it. NaN (the default): nothing is cut for good, only
+  // this controller's own limits count. A cut that more tilt removes must not be fed here: the
+  // integrator has to keep asking until the strategy tilts (docs/control.md, "Anti-windup").
   void setProducedHorizontalThrust(const Vec2& thrust_xy) { thr_xy_produced_ = thrust_xy; }
+
+  // What the attitude strategy delivers horizontally without tilting further, along the current
+  // demand (normalized; infinity: no bound), for the bounded push (PushLimit).
+  void setHorizontalCapacity(float capacity) { capacity_ = capacity; }
+  bool pushLimited() const { return push_.active(); }
   void setInputSetpoint(const TrajectorySetpoint& setpoint);
 
   // Runs the cascade for a time step dt [s] (> 0). Returns false when the setpoint combination is
@@ -85,9 +92,17 @@ class PositionControl {
   void resetIntegral() {
     vel_int_.setZero();
     thr_xy_produced_ = Vec2(kNaN, kNaN);
+    push_.reset();
   }
 
-  const Vec3& thrustSetpoint() const { return thr_sp_; }        // F_des^I
+  const Vec3& thrustSetpoint() const { return thr_sp_; }  // F_des^I
+  // The thrust that holds the vehicle still against gravity and what the integrator has learnt of
+  // the disturbances: F_des^I for an acceleration equal to the integral term alone (normalized,
+  // NED, no limits applied).
+  Vec3 holdThrust() const {
+    return Vec3(vel_int_.x(), vel_int_.y(), vel_int_.z() - kGravity) *
+           (params_.hover_thrust / kGravity);
+  }
   const Vec3& velocitySetpoint() const { return vel_sp_; }      // after limits (NaN: not used)
   const Vec3& accelerationSetpoint() const { return acc_sp_; }  // [m/s^2]
   const Vec3& integral() const { return vel_int_; }
@@ -113,6 +128,8 @@ class PositionControl {
   float yawspeed_sp_{kNaN};
   Vec3 vel_int_{0.f, 0.f, 0.f};
   Vec2 thr_xy_produced_{kNaN, kNaN};
+  float capacity_{std::numeric_limits<float>::infinity()};
+  PushLimit push_{};
 };
 
 Result configure(PositionControl& module, const ParameterStore& store);

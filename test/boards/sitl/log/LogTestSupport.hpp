@@ -223,6 +223,7 @@ inline const std::map<std::string, std::vector<std::string>>& expectedFields() {
         "waypoint_index", "attitude_strategy", "thrust_strategy", "lateral_thrust_bounded",
         "saturated"}},
       {"fullact_sim", {"timestamp", "wind", "contact_force"}},
+      {"fullact_envelope", {"timestamp", "guard_deviation", "guard_active", "push_limited"}},
   };
   return m;
 }

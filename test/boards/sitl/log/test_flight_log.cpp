@@ -134,8 +134,8 @@ TEST(FlightLog, UlogMatchesCsvThroughIndependentReader) {
   EXPECT_EQ(f.params[2].first, "FA_ATT_MODE");
   EXPECT_EQ(f.params[2].second.value, 3);
   EXPECT_TRUE(f.params[2].second.in_data_section);
-  // After sample n/2 = 30: 31 samples of 10 topics each were written before it.
-  EXPECT_EQ(f.params[2].second.data_rows_before, 31u * 10u);
+  // After sample n/2 = 30: 31 samples of 11 topics each were written before it.
+  EXPECT_EQ(f.params[2].second.data_rows_before, 31u * 11u);
   ASSERT_EQ(f.strings.size(), 2u);
   EXPECT_EQ(f.strings[0].text, "FA_ATT_MODE -> 3");
   EXPECT_EQ(f.strings[0].level, '6');
@@ -283,6 +283,9 @@ TEST(Summary, HandComputedValues) {
                                                 "final_pos",
                                                 "max_lateral_thrust",
                                                 "saturation_fraction",
+                                                "guard_fraction",
+                                                "guard_max_deviation_deg",
+                                                "push_limited_fraction",
                                                 "any_nonfinite",
                                                 "sim_time_s",
                                                 "wall_time_s",
