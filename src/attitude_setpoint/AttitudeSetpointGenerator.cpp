@@ -194,22 +194,58 @@ void AttitudeSetpointGenerator::reset() {
   transition_ = false;
   last_q_ = Quat::Identity();
   guard_angle_ = 0.f;
+  guard_engaged_ = false;
 }
+
+namespace {
+
+// How much of the lateral limit a body thrust uses (> 1: beyond it; a thrust pointing down uses
+// it all and more).
+float lateralUse(const LateralThrustLimit* limit, const Vec3& fb) {
+  const Vec2 lat(fb.x(), fb.y());
+  const float l = limit == nullptr ? 0.f : limit->maxLateral(lat, -fb.z());
+  const float n = lat.norm();
+  if (!(fb.z() <= 0.f)) {
+    return 2.f;
+  }
+  return n <= 1e-7f ? 0.f : (l > 0.f ? n / l : 2.f);
+}
+
+// The guard takes over once holding the vehicle (hover thrust plus what the position loop's
+// integrator has learnt) uses kGuardEngage of the limit at the prescribed attitude, or once the
+// demand is beyond the limit while the vehicle accelerates against it faster than kCarriedAccel
+// (a gust, an attitude it cannot hold: carried off, not manoeuvring); it lets go when holding needs
+// less than kGuardRelease and the demand fits again. A demand beyond the limit while manoeuvring
+// (accelerating along it, or braking) is the thrust method's to bound, as the paper has it.
+constexpr float kGuardEngage = 0.7f;
+constexpr float kGuardRelease = 0.5f;
+constexpr float kCarriedAccel = 0.3f;  // [m/s^2]
+
+}  // namespace
 
 Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInput& in,
                                       float* deviation) {
-  // docs/strategies.md, "Feasibility guard": the thrust axis t_p of the prescribed attitude turns
-  // toward the holding thrust F about t_p x F until the lateral part of F in the body fits the
-  // limit, i.e. until the angle between them is mu, with sin(mu) = F_lmax / |F|. That rotation
-  // keeps the lateral direction in the body, so the limit is looked up in that direction only. The
-  // manoeuvre beyond F is the thrust method's to bound, as the paper has it.
-  const Vec3& f_ned = in.thrust_hold_ned.allFinite() ? in.thrust_hold_ned : in.thrust_ned;
+  // docs/strategies.md, "Feasibility guard". Engaged when the prescribed attitude can no longer
+  // hold the vehicle with a margin left for manoeuvring. Then the thrust axis t_p turns toward
+  // F_des about t_p x F_des until the lateral part of F_des in the body fits the limit, i.e. until
+  // the angle between them is mu, with sin(mu) = F_lmax / |F_des|. That rotation keeps the lateral
+  // direction in the body, so the limit is looked up in that direction only.
+  const Vec3& f_ned = in.thrust_ned;
+  const Vec3& f_hold = in.thrust_hold_ned.allFinite() ? in.thrust_hold_ned : f_ned;
+  const float use = lateralUse(limit_, q_p.conjugate() * f_hold);
+  const bool beyond = lateralUse(limit_, q_p.conjugate() * f_ned) > 1.f + 1e-5f;
+  const Vec2 demand_xy(f_ned.x(), f_ned.y());
+  const float d_n = demand_xy.norm();
+  const bool carried = beyond && d_n > 1e-6f && in.acceleration_ned.allFinite() &&
+                       in.acceleration_ned.head<2>().dot(demand_xy) / d_n < -kCarriedAccel;
+  guard_engaged_ =
+      use > kGuardEngage || carried || (guard_engaged_ && (use > kGuardRelease || beyond));
   const float f = f_ned.norm();
   const Vec3 t_p = q_p * Vec3(0.f, 0.f, -1.f);
   const Vec3 c = t_p.cross(f_ned);
   const float c_n = c.norm();
   float want = 0.f;
-  if (f > 1e-6f) {
+  if (guard_engaged_ && f > 1e-6f) {
     const Vec3 fb = q_p.conjugate() * f_ned;
     if (limit_ == nullptr || !limit_->admits(fb)) {
       float sin_mu = 0.f;
@@ -289,7 +325,9 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
   }
   out.strategy = p.strategy;
 
-  const bool hold_ok = in.thrust_hold_ned.allFinite() || in.thrust_hold_ned.hasNaN();
+  // The guard's context may be "not given" (NaN), but never infinite.
+  const bool hold_ok = (in.thrust_hold_ned.allFinite() || in.thrust_hold_ned.hasNaN()) &&
+                       (in.acceleration_ned.allFinite() || in.acceleration_ned.hasNaN());
   const bool valid = isFinite(in.thrust_ned) && hold_ok && std::isfinite(in.yaw) &&
                      isUnitQuat(in.q_current) && std::isfinite(in.dt) && in.dt >= 0.f &&
                      (p.strategy != AttitudeStrategy::FullPose || isUnitQuat(in.q_pose));
@@ -309,11 +347,12 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
     Quat q_target = target(p, pre_, in, limit_, &out.flags);
     if (p.guard && prescribesAttitude(p.strategy)) {
       q_target = guard(q_target, in, &out.guard_deviation);
-      if (out.guard_deviation > 0.f) {
+      if (guard_engaged_ || out.guard_deviation > 0.f) {
         out.flags |= kAttGuardActive;
       }
     } else {
       guard_angle_ = 0.f;
+      guard_engaged_ = false;
     }
     if (have_last_ && p.strategy != last_strategy_) {
       transition_ = true;

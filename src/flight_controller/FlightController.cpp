@@ -211,6 +211,7 @@ void FlightController::runAttitude(float dt, const VehicleState& state) {
   AttitudeSetpointInput in;
   in.thrust_ned = thrust_ned_;
   in.thrust_hold_ned = position_control_.holdThrust();
+  in.acceleration_ned = acceleration_.value();
   in.yaw = yaw_sp_;
   in.q_current = state.attitude;
   in.q_pose = pose_sp_;

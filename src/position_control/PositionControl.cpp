@@ -254,9 +254,15 @@ void PositionControl::velocityControl(float dt) {
     thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
   }
   // Bounded push: held still against an obstacle, no more than the strategy gives without tilting.
-  const float push_max =
-      push_.update(dt, states_.position.head<2>(), vel_sp_.head<2>(), states_.velocity.head<2>(),
-                   std::fmin(thr_xy_norm, thr_xy_max), capacity_);
+  PushLimit::Input push;
+  push.position = states_.position.head<2>();
+  push.velocity = states_.velocity.head<2>();
+  push.velocity_sp = vel_sp_.head<2>();
+  push.acceleration = states_.acceleration.head<2>();
+  push.acceleration_sp = acc_sp_.head<2>();
+  push.demand = std::fmin(thr_xy_norm, thr_xy_max);
+  push.capacity = capacity_;
+  const float push_max = push_.update(dt, push);
   thr_xy_max = std::fmin(thr_xy_max, push_max);
   if (thr_xy_norm > thr_xy_max) {
     const Vec2 limited = thr_xy * (thr_xy_max / thr_xy_norm);

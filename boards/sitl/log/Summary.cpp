@@ -124,10 +124,9 @@ nlohmann::ordered_json Summary::toJson(const nlohmann::ordered_json& extra) cons
   j["saturation_fraction"] = num(saturationFraction());
   // Flight envelope protection: how often and how far the guard turned a prescribed attitude, and
   // how often the bounded push held the thrust down.
-  const double flying = static_cast<double>(flying_);
-  j["guard_fraction"] = flew ? num(static_cast<double>(guarded_) / flying) : J(nullptr);
+  j["guard_fraction"] = flew ? num(guardFraction()) : J(nullptr);
   j["guard_max_deviation_deg"] = flew ? num(max_guard_deviation_deg_) : J(nullptr);
-  j["push_limited_fraction"] = flew ? num(static_cast<double>(push_limited_) / flying) : J(nullptr);
+  j["push_limited_fraction"] = flew ? num(pushLimitedFraction()) : J(nullptr);
   j["any_nonfinite"] = any_nonfinite_;
   j["sim_time_s"] = num(sim_time_s_);
   j["wall_time_s"] = num(wall_time_s_);

@@ -39,6 +39,11 @@ class Summary {
   double maxAbsPitchDeg() const { return max_pitch_deg_; }
   double rmsPosErr() const;
   double saturationFraction() const;
+  // Fractions of the flying samples with the feasibility guard / the bounded push active (0 when
+  // nothing flew), and the guard's largest deviation.
+  double guardFraction() const { return fraction(guarded_); }
+  double guardMaxDeviationDeg() const { return max_guard_deviation_deg_; }
+  double pushLimitedFraction() const { return fraction(push_limited_); }
   double maxLateralThrust() const { return max_lat_; }
   bool anyNonfinite() const { return any_nonfinite_; }
   double simTimeS() const { return sim_time_s_; }
@@ -47,6 +52,9 @@ class Summary {
   std::optional<double> takeoffS() const { return takeoff_s_; }
 
  private:
+  double fraction(size_t n) const {
+    return flying_ > 0 ? static_cast<double>(n) / static_cast<double>(flying_) : 0.0;
+  }
   std::vector<std::optional<double>> reached_;
   size_t samples_{0};
   size_t flying_{0};

@@ -46,6 +46,9 @@ struct AttitudeSetpointInput {
   // integral term, i.e. gravity and the disturbances it has learnt), without the manoeuvre: what
   // the feasibility guard checks (docs/strategies.md). NaN: F_des^I itself.
   Vec3 thrust_hold_ned{kNaN, kNaN, kNaN};
+  // Measured acceleration [m/s^2], NED, for the guard: a vehicle accelerating against its demand is
+  // being carried off, not manoeuvring. NaN: unknown.
+  Vec3 acceleration_ned{kNaN, kNaN, kNaN};
   float yaw{0.f};  // psi_des [rad]
   Quat q_current{Quat::Identity()};
   // Full-pose strategy only: the attitude of the 6-D setpoint. Ignored by the other strategies.
@@ -60,7 +63,8 @@ enum AttitudeSetpointFlags : uint16_t {
   kAttUnderactuated = 1u << 2,       // airframe cannot make lateral thrust: forced to full-tilt
   kAttZeroThrust = 1u << 3,          // |F_des| ~ 0: level setpoint (PX4 behaviour)
   kAttMinTiltLateralOnly = 1u << 4,  // minimum-tilt demand fits the lateral limit: zero tilt
-  kAttGuardActive = 1u << 5,         // the prescribed attitude is giving way (guard_deviation > 0)
+  kAttGuardActive = 1u << 5,  // the guard has taken over (holding needs most of the limit) or the
+                              // prescribed attitude is still giving way (guard_deviation > 0)
   kAttBeyondHover = 1u << 6,  // warning: the fixed attitude cannot hold the hover thrust (the guard
                               // takes care of it in flight; checkHoverEnvelope)
 };
@@ -150,6 +154,7 @@ class AttitudeSetpointGenerator {
   Quat guard(const Quat& q_prescribed, const AttitudeSetpointInput& in, float* deviation);
   float guard_angle_{0.f};
   Vec3 guard_axis_{1.f, 0.f, 0.f};
+  bool guard_engaged_{false};
   bool beyond_hover_{false};
 
   Quat last_q_{Quat::Identity()};

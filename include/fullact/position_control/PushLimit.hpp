@@ -1,10 +1,10 @@
-// Bounded push: a vehicle pressed against an obstacle makes no progress, so the position loop's
-// integrator keeps raising its horizontal demand; with nothing to stop it, an attitude strategy
-// that tilts for what its lateral thrust cannot give (minimum-tilt, the guarded prescribed ones)
-// leans further and further into the obstacle until the contact flips it. While the vehicle is held
-// still against a commanded velocity with a demand beyond what its strategy gives at its own
-// attitude, the horizontal thrust is brought down to that capacity, and freed as soon as it moves
-// again (docs/control.md, "Bounded push").
+// Bounded push: a vehicle pressed against an obstacle makes no progress, so the position loop keeps
+// raising its horizontal demand; an attitude strategy that tilts for what its lateral thrust cannot
+// give (minimum-tilt, the guarded prescribed ones) then leans into the obstacle until the contact's
+// moment exceeds the attitude authority and the vehicle turns over. While the vehicle is held
+// against a commanded velocity with a demand beyond what its strategy gives at its own attitude,
+// the horizontal thrust is brought down to that capacity, and freed as soon as it moves on again
+// (docs/control.md, "Bounded push").
 #pragma once
 
 #include "fullact/common/math.hpp"
@@ -13,30 +13,39 @@ namespace fullact {
 
 class PushLimit {
  public:
-  // One position-loop step of dt [s]. position, velocity_sp, velocity: horizontal position [m],
-  // velocity setpoint and estimate [m/s]; demand: the horizontal thrust asked for (normalized);
-  // capacity: what the strategy gives without tilting further (infinity: no bound). Returns the
-  // horizontal thrust limit now in force (infinity when free).
-  float update(float dt, const Vec2& position, const Vec2& velocity_sp, const Vec2& velocity,
-               float demand, float capacity);
+  // Horizontal quantities of one position-loop step, NED.
+  struct Input {
+    Vec2 position{0.f, 0.f};         // [m]
+    Vec2 velocity{0.f, 0.f};         // [m/s] estimate
+    Vec2 velocity_sp{kNaN, kNaN};    // [m/s] the loop's velocity setpoint
+    Vec2 acceleration{0.f, 0.f};     // [m/s^2] estimate (filtered derivative of the velocity)
+    Vec2 acceleration_sp{0.f, 0.f};  // [m/s^2] the loop's acceleration demand
+    float demand{0.f};               // horizontal thrust asked for (normalized)
+    float capacity{0.f};  // what the strategy gives without tilting further (infinity: no bound)
+  };
+
+  // One step of dt [s]; returns the horizontal thrust limit now in force (infinity when free).
+  float update(float dt, const Input& in);
 
   bool active() const { return limit_ < kFree; }
   float limit() const { return limit_; }
   void reset();
 
-  // Held: slower than kStillSpeed while more than kCommandedSpeed is commanded, for kStuckTime,
-  // with the demand beyond the capacity; freed once it moves along the commanded velocity at
-  // kStillSpeed or nothing is commanded. Standing still against a push looks the same whether a
-  // wall or a wind holds the vehicle; easing the push tells them apart: an obstacle keeps it where
-  // it is (it springs back a little), a wind carries it off. Carried more than kDriftDistance back
-  // from where it was held, it is freed, and not held back again before it has come back to its
-  // setpoint (nothing commanded).
+  // Held: either stopped short against the demanded acceleration (an impact: decelerating harder
+  // than kImpactAccel, which no wind does to a multirotor), or slower than kStillSpeed for
+  // kStuckTime, while more than kCommandedSpeed is commanded and the demand is beyond the capacity.
+  // Freed once it moves along the commanded velocity at kStillSpeed, or nothing is commanded.
+  // Standing still against a push looks the same whether a wall or a wind holds the vehicle; easing
+  // the push tells them apart: an obstacle keeps it where it is (it springs back a little), a wind
+  // carries it off. Carried more than kDriftDistance back from where it was held, it is freed and
+  // not held back again before it has come back to its setpoint (nothing commanded).
   static constexpr float kStillSpeed = 0.2f;      // [m/s]
   static constexpr float kCommandedSpeed = 0.5f;  // [m/s]
+  static constexpr float kImpactAccel = 5.f;      // [m/s^2]
   static constexpr float kDriftDistance = 0.15f;  // [m]
   static constexpr float kStuckTime = 1.0f;       // [s]
   // The limit comes down from the demand to the capacity at this rate (no thrust step).
-  static constexpr float kRate = 0.5f;  // [normalized thrust / s]
+  static constexpr float kRate = 1.f;  // [normalized thrust / s]
 
  private:
   static constexpr float kFree = std::numeric_limits<float>::infinity();
