@@ -3,7 +3,8 @@
 set -euo pipefail
 pkgs=(cmake make g++ libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev python3 python3-numpy python3-matplotlib
-      nodejs clang libclang-rt-14-dev clang-format)
+      nodejs clang libclang-rt-14-dev clang-format
+      gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

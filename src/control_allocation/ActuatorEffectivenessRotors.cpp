@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
 
 namespace fullact {
@@ -23,7 +22,7 @@ bool ActuatorEffectivenessRotors::geometryChanged(const ParameterStore& store) c
   return geometryGeneration(store) != generation_;
 }
 
-Result ActuatorEffectivenessRotors::load(const ParameterStore& store) {
+Result ActuatorEffectivenessRotors::read(const ParameterStore& store) {
   AirframeGeometry geometry;
   Result r = readGeometry(store, geometry);
   Effectiveness eff;
@@ -34,11 +33,71 @@ Result ActuatorEffectivenessRotors::load(const ParameterStore& store) {
     return r;
   }
   effectiveness_ = eff;
-  if (!computeLateralThrustLimit(effectiveness_, lateral_limit_)) {
-    (void)lateral_limit_.setConstant(0.f);  // (0 is always accepted): no lateral capacity
-  }
   generation_ = geometryGeneration(store);
   return Result::success();
+}
+
+Result ActuatorEffectivenessRotors::load(const ParameterStore& store) {
+  const Result r = read(store);
+  if (r) {
+    startRebuild();
+    (void)builder_.step(effectiveness_, lateral_limit_, LateralLimitBuilder::kCells);
+    selectLimit();
+  }
+  return r;
+}
+
+Result ActuatorEffectivenessRotors::loadIncremental(const ParameterStore& store) {
+  const Result r = read(store);
+  if (r) {
+    startRebuild();
+  }
+  return r;
+}
+
+Result ActuatorEffectivenessRotors::setFailedRotors(uint32_t mask) {
+  if (mask == effectiveness_.failedRotors() && effectiveness_.valid()) {
+    return Result::success();
+  }
+  const Result r = effectiveness_.setFailedRotors(mask);
+  if (r) {
+    startRebuild();
+  }
+  return r;
+}
+
+Result ActuatorEffectivenessRotors::setConstantLimit(float lat_max) {
+  if (!std::isfinite(lat_max)) {
+    return Result::failure("FA_LAT_MAX: lateral limit must be finite");
+  }
+  lat_max_ = lat_max;
+  selectLimit();
+  return Result::success();
+}
+
+void ActuatorEffectivenessRotors::startRebuild() {
+  builder_.start();
+  selectLimit();
+}
+
+bool ActuatorEffectivenessRotors::step() {
+  if (builder_.done()) {
+    return true;
+  }
+  if (builder_.step(effectiveness_, lateral_limit_, 1)) {
+    selectLimit();
+  }
+  return builder_.done();
+}
+
+void ActuatorEffectivenessRotors::selectLimit() {
+  if (lat_max_ >= 0.f) {
+    (void)lateral_limit_.setConstant(lat_max_);  // (finite and >= 0: accepted)
+  } else if (builder_.done()) {
+    lateral_limit_.useTable();
+  } else {
+    (void)lateral_limit_.setConstant(0.f);
+  }
 }
 
 }  // namespace fullact

@@ -26,6 +26,14 @@ Result ControlAllocator::setEffectiveness(const Effectiveness& effectiveness) {
   return Result::success();
 }
 
+Result ControlAllocator::setFailedRotors(uint32_t mask) {
+  const Result r = eff_.setFailedRotors(mask);
+  if (r) {
+    configureLp();
+  }
+  return r;
+}
+
 void ControlAllocator::setPriority(AllocationPriority priority) {
   priority_ = priority;
   configureLp();

@@ -4,42 +4,11 @@
 
 namespace fullact {
 
-Result Effectiveness::setGeometry(const AirframeGeometry& g) {
-  const Result v = validateGeometry(g);
-  if (!v) {
-    return v;
-  }
-  Matrix phys = Matrix::Zero();
-  RotorVector lo = RotorVector::Zero();
-  RotorVector hi = RotorVector::Zero();
-  float f_max = 0.f;
-  float arm_sum = 0.f;
-  for (int i = 0; i < g.count; ++i) {
-    const RotorGeometry& r = g.rotors[i];
-    const Vec3 a = r.axis.normalized();
-    const Vec3 force = r.ct * a;
-    phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
-    phys.block<3, 1>(3, i) = force;
-    lo(i) = r.bidirectional ? -1.f : r.u_min;
-    hi(i) = 1.f;
-    // Largest contribution along -z_B: a reversible rotor can push either way.
-    f_max += r.bidirectional ? std::fabs(force.z()) : (force.z() < 0.f ? -force.z() : 0.f);
-    arm_sum += std::hypot(r.position.x(), r.position.y());
-  }
-  if (!(f_max > 1e-6f)) {
-    return Result::failure("no rotor can push along -z_B: normalized thrust undefined");
-  }
-  float arm = arm_sum / static_cast<float>(g.count);
-  if (arm < 1e-3f) {
-    arm = 1.f;
-  }
+namespace {
 
-  Matrix norm = phys;
-  norm.topRows<3>() /= f_max * arm;
-  norm.bottomRows<3>() /= f_max;
-
-  // Pseudo-inverse B^T (B B^T)^+ from the eigen-decomposition of the 6 x 6 Gram matrix; the same
-  // decomposition gives the rank. Fixed sizes: no heap.
+// B^T (B B^T)^+ from the eigen-decomposition of the 6 x 6 Gram matrix; the same decomposition gives
+// the rank. Fixed sizes: no heap.
+int computePseudoInverse(const Effectiveness::Matrix& norm, Effectiveness::PseudoInverse& pinv) {
   const Eigen::Matrix<float, 6, 6> gram = norm * norm.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<float, 6, 6>> es(gram);
   const Eigen::Matrix<float, 6, 1> lambda = es.eigenvalues();
@@ -52,19 +21,74 @@ Result Effectiveness::setGeometry(const AirframeGeometry& g) {
       ++rank;
     }
   }
-  const Eigen::Matrix<float, 6, 6> gram_pinv =
-      es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+  pinv = norm.transpose() * (es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose());
+  return rank;
+}
 
+}  // namespace
+
+Result Effectiveness::setGeometry(const AirframeGeometry& g) {
+  const Result v = validateGeometry(g);
+  if (!v) {
+    return v;
+  }
+  float f_max = 0.f;
+  float arm_sum = 0.f;
+  for (int i = 0; i < g.count; ++i) {
+    const RotorGeometry& r = g.rotors[i];
+    const float fz = r.ct * r.axis.normalized().z();
+    // Largest contribution along -z_B: a reversible rotor can push either way.
+    f_max += r.bidirectional ? std::fabs(fz) : (fz < 0.f ? -fz : 0.f);
+    arm_sum += std::hypot(r.position.x(), r.position.y());
+  }
+  if (!(f_max > 1e-6f)) {
+    return Result::failure("no rotor can push along -z_B: normalized thrust undefined");
+  }
+  float arm = arm_sum / static_cast<float>(g.count);
+  if (arm < 1e-3f) {
+    arm = 1.f;
+  }
   geometry_ = g;
   count_ = g.count;
-  physical_ = phys;
-  normalized_ = norm;
-  pinv_ = norm.transpose() * gram_pinv;
-  u_min_ = lo;
-  u_max_ = hi;
   f_max_ = f_max;
   arm_ = arm;
-  rank_ = rank;
+  failed_ = ~0u;  // (forces the computation below)
+  return setFailedRotors(0);
+}
+
+Result Effectiveness::setFailedRotors(uint32_t mask) {
+  if (count_ == 0) {
+    return Result::failure("effectiveness has no valid geometry");
+  }
+  if (count_ < 32 && (mask >> count_) != 0u) {
+    return Result::failure("failed-rotor mask names a rotor that is not configured");
+  }
+  if (mask == failed_) {
+    return Result::success();
+  }
+  Matrix phys = Matrix::Zero();
+  RotorVector lo = RotorVector::Zero();
+  RotorVector hi = RotorVector::Zero();
+  for (int i = 0; i < count_; ++i) {
+    if (((mask >> i) & 1u) != 0u) {
+      continue;  // failed: zero column, range [0, 0]
+    }
+    const RotorGeometry& r = geometry_.rotors[i];
+    const Vec3 force = r.ct * r.axis.normalized();
+    phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
+    phys.block<3, 1>(3, i) = force;
+    lo(i) = r.bidirectional ? -1.f : r.u_min;
+    hi(i) = 1.f;
+  }
+  Matrix norm = phys;
+  norm.topRows<3>() /= f_max_ * arm_;
+  norm.bottomRows<3>() /= f_max_;
+  rank_ = computePseudoInverse(norm, pinv_);
+  physical_ = phys;
+  normalized_ = norm;
+  u_min_ = lo;
+  u_max_ = hi;
+  failed_ = mask;
   return Result::success();
 }
 

@@ -28,6 +28,8 @@ void keepFirst(Result& first, const Result& r) {
 
 FlightController::FlightController(const ParameterStore& params) : params_(params) {
   out_.flags = kFcNotInitialized;
+  attitude_generator_.setLateralLimit(&airframe_.lateralLimit());
+  thrust_generator_.setLateralLimit(&airframe_.lateralLimit());
 }
 
 Result FlightController::checkParameters(const ParameterStore& store) {
@@ -39,7 +41,7 @@ Result FlightController::checkParameters(const ParameterStore& store) {
 Result FlightController::init() {
   initialized_ = false;
   out_.flags = kFcNotInitialized;
-  Result r = applyGeometry();
+  Result r = applyGeometry(true);
   if (r) {
     r = applyParameters();
   }
@@ -51,8 +53,9 @@ Result FlightController::init() {
   return Result::success();
 }
 
-Result FlightController::applyGeometry() {
-  Result r = airframe_.load(params_);
+Result FlightController::applyGeometry(bool in_one_go) {
+  // Only init() computes the lateral table in one go; later loads rebuild it a cell per update().
+  Result r = in_one_go ? airframe_.load(params_) : airframe_.loadIncremental(params_);
   if (r) {
     r = allocator_.setEffectiveness(airframe_.effectiveness());
   }
@@ -85,20 +88,12 @@ Result FlightController::applyParameters() {
     keepFirst(r, rate_control_.setParams(c.rate));
     keepFirst(r, allocator_.setParams(c.allocation));
     keepFirst(r, commander_.setParams(c.commander));
-    // The lateral limit: a constant when FA_LAT_MAX >= 0, else the table from the geometry.
-    if (fc.lat_max >= 0.f) {
-      keepFirst(r, constant_limit_.setConstant(fc.lat_max));
-      active_limit_ = &constant_limit_;
-    } else {
-      active_limit_ = &airframe_.lateralLimit();
-    }
-    attitude_generator_.setLateralLimit(active_limit_);
-    thrust_generator_.setLateralLimit(active_limit_);
+    keepFirst(r, airframe_.setConstantLimit(fc.lat_max));  // >= 0 a constant, else the table
   }
   // Geometry: recomputed only on the ground (it solves many LPs), else deferred to the next disarm.
   if (airframe_.geometryChanged(params_)) {
     if (!commander_.armed()) {
-      keepFirst(r, applyGeometry());
+      keepFirst(r, applyGeometry(false));
     } else {
       geometry_pending_ = true;
     }
@@ -124,13 +119,23 @@ void FlightController::disarm() {
   commander_.disarm();
   resetControllers();
   if (geometry_pending_ && initialized_) {
-    const Result r = applyGeometry();
+    const Result r = applyGeometry(false);
     if (!r) {
       out_.flags |= kFcParamRejected;
       out_.param_message = r.message;
     }
   }
   idleOutput(true);
+}
+
+Result FlightController::setFailedRotors(uint32_t mask) {
+  Result r = initialized_ ? airframe_.setFailedRotors(mask)
+                          : Result::failure("rotor failure refused: not initialized");
+  if (r) {
+    r = allocator_.setEffectiveness(airframe_.effectiveness());
+    attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
+  }
+  return r;
 }
 
 Result FlightController::takeoff() { return commander_.takeoff(); }
@@ -243,6 +248,7 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
     (void)applyParameters();  // a refusal is reported through kFcParamRejected
   }
   uint32_t flags = out_.flags & static_cast<uint32_t>(kFcParamRejected);
+  if (!airframe_.step()) flags |= kFcLimitRebuilding;  // (one LP at most)
   if (!initialized_) flags |= kFcNotInitialized;
   if (effectiveness().valid() && !effectiveness().fullyActuated()) flags |= kFcUnderactuated;
   if (geometry_pending_) flags |= kFcGeometryPending;

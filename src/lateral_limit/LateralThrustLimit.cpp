@@ -31,6 +31,22 @@ Result LateralThrustLimit::setTable(const Table& table) {
     }
   }
   table_ = table;
+  useTable();
+  return Result::success();
+}
+
+Result LateralThrustLimit::setEntry(int direction, int level, float value) {
+  if (direction < 0 || direction >= kDirections || level < 0 || level >= kNormalLevels) {
+    return Result::failure("lateral thrust table index out of range");
+  }
+  if (!std::isfinite(value) || value < 0.f) {
+    return Result::failure("lateral thrust table entries must be finite and >= 0");
+  }
+  table_[static_cast<size_t>(direction)][static_cast<size_t>(level)] = value;
+  return Result::success();
+}
+
+void LateralThrustLimit::useTable() {
   for (size_t j = 0; j < min_by_level_.size(); ++j) {
     float m = table_[0][j];
     for (const auto& row : table_) {
@@ -39,7 +55,6 @@ Result LateralThrustLimit::setTable(const Table& table) {
     min_by_level_[j] = m;
   }
   is_table_ = true;
-  return Result::success();
 }
 
 float LateralThrustLimit::interpolateNormal(int dir_index, float normal_index) const {

@@ -34,3 +34,5 @@ fullact_add_test(test_loop_timer SOURCES test_loop_timer.cpp MODULES flight_cont
                  LABELS control)
 fullact_add_test(test_flight_controller_config SOURCES test_flight_controller_config.cpp
                  MODULES flight_controller LABELS control parameters)
+fullact_add_test(test_rotor_failure SOURCES test_rotor_failure.cpp LIBS fullact_board_common
+                 LABELS control allocation)

@@ -91,6 +91,9 @@ class ControlAllocator {
   // Takes a copy of the effectiveness (valid() required).
   Result setEffectiveness(const Effectiveness& effectiveness);
   const Effectiveness& effectiveness() const { return eff_; }
+  // Rotor failures (Effectiveness::setFailedRotors on the allocator's effectiveness): a failed
+  // rotor's command is 0 from the next allocate() on. Refused: nothing changes.
+  Result setFailedRotors(uint32_t mask);
 
   Result setParams(const ControlAllocatorParams& params);  // refused: previous ones kept
   ControlAllocatorParams params() const { return {method_, priority_}; }

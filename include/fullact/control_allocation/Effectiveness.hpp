@@ -21,8 +21,15 @@ class Effectiveness {
   using RotorVector = Eigen::Matrix<float, kMaxRotors, 1>;
 
   // Validates and computes everything; leaves the object unchanged on failure. An underactuated
-  // geometry (rank < 6) is accepted: check fullyActuated().
+  // geometry (rank < 6) is accepted: check fullyActuated(). No rotor failed.
   Result setGeometry(const AirframeGeometry& geometry);
+
+  // Rotor failures (bit i: rotor i failed; bits past the rotor count are refused). A failed rotor's
+  // column and command range become zero, so an allocation never uses it; the pseudo-inverse and
+  // the rank are those of the remaining rotors. The units (F_max, L) stay the intact airframe's, so
+  // a setpoint means the same force before and after a failure. 0 restores every rotor.
+  Result setFailedRotors(uint32_t mask);
+  uint32_t failedRotors() const { return failed_; }
 
   bool valid() const { return count_ > 0; }
   int rotorCount() const { return count_; }
@@ -57,6 +64,7 @@ class Effectiveness {
   float f_max_{0.f};
   float arm_{1.f};
   int rank_{0};
+  uint32_t failed_{0};
 };
 
 }  // namespace fullact

@@ -17,7 +17,9 @@
 // through to it, and the controller resets what must start afresh.
 //
 // Firmware code: fixed-size storage, no heap in update(). init() reads the airframe geometry and
-// computes the lateral thrust limit table (a few thousand small LPs): call it before flight.
+// computes the lateral thrust limit table (a few thousand small LPs): call it before flight. Every
+// later table rebuild (a CA_* change on the ground, a rotor failure) is done one LP per update()
+// (kFcLimitRebuilding, with no lateral thrust allowed meanwhile), so no update() stalls the loop.
 #pragma once
 
 #include <array>
@@ -49,6 +51,7 @@ enum FlightControllerFlags : uint32_t {
   kFcStateInvalid = 1u << 4,        // non-finite attitude or rates: previous commands held
   kFcGeometryPending = 1u << 5,     // CA_* changed while armed: applied at the next disarm
   kFcAllocationDegraded = 1u << 6,  // the allocation did not reach its optimum (allocation_status)
+  kFcLimitRebuilding = 1u << 7,     // lateral table being rebuilt (a cell per update): limit 0
   kFcRanPosition = 1u << 8,         // the position loop ran in this update
   kFcRanAttitude = 1u << 9,         // the attitude loop ran in this update
   kFcRanRate = 1u << 10,            // the rate loop ran in this update
@@ -103,19 +106,28 @@ class FlightController {
   // the first one, Flying holds the takeoff position.
   void setSetpoint(const TrajectorySetpoint& setpoint) { commander_.setSetpoint(setpoint); }
 
+  // Rotor failures (bit i: CA_ROTORi failed), e.g. from the board's failure detector: the
+  // allocation stops using them from the next update(); the lateral table is rebuilt for the
+  // remaining rotors (kFcLimitRebuilding until done). 0 restores every rotor. Refused (a bit past
+  // CA_ROTOR_COUNT, or not initialized): nothing changes. A geometry loaded later (CA_* on the
+  // ground) clears it.
+  Result setFailedRotors(uint32_t mask);
+  uint32_t failedRotors() const { return airframe_.failedRotors(); }
+
   // One call per rate-loop period. time_us must increase.
   const FlightControllerOutput& update(uint64_t time_us, const VehicleState& state);
 
   const FlightControllerOutput& output() const { return out_; }
   FlightState state() const { return commander_.state(); }
   const Effectiveness& effectiveness() const { return airframe_.effectiveness(); }
-  const LateralThrustLimit& lateralLimit() const { return *active_limit_; }
+  const LateralThrustLimit& lateralLimit() const { return airframe_.lateralLimit(); }
+  bool lateralLimitComplete() const { return airframe_.tableComplete(); }
   const PositionControl& positionControl() const { return position_control_; }
   const FlightControllerConfig& config() const { return config_; }  // the parameters in force
 
  private:
   Result applyParameters();
-  Result applyGeometry();
+  Result applyGeometry(bool in_one_go);
   void runPosition(float dt, const VehicleState& state);
   void runAttitude(float dt, const VehicleState& state);
   void runRate(float dt, const VehicleState& state);
@@ -136,8 +148,6 @@ class FlightController {
   RateControl rate_control_{};
   ActuatorEffectivenessRotors airframe_{};
   ControlAllocator allocator_{};
-  LateralThrustLimit constant_limit_{};
-  const LateralThrustLimit* active_limit_{&constant_limit_};
   Commander commander_{};
   DerivativeEstimator acceleration_{};          // of the velocity, for the position D term
   DerivativeEstimator angular_acceleration_{};  // of the body rates, for the rate D term

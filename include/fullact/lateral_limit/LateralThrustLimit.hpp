@@ -30,6 +30,13 @@ class LateralThrustLimit {
   using Table = std::array<std::array<float, kNormalLevels>, kDirections>;
   Result setTable(const Table& table);
 
+  // The table built in place, one entry at a time, without a second copy of it (firmware RAM): the
+  // limit in force stays what it was (usually a conservative constant) while entries are written,
+  // and useTable() switches to the stored table once every entry is there. setConstant() keeps the
+  // stored entries, so useTable() can go back to them.
+  Result setEntry(int direction, int level, float value);  // finite and >= 0
+  void useTable();
+
   bool isTable() const { return is_table_; }
   float constant() const { return constant_; }
   const Table& table() const { return table_; }
