@@ -12,6 +12,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Cross-compiled (cmake/toolchain-arm-none-eabi.cmake): the library and the firmware board only;
+# the host boards, tests and benchmarks need a host.
+if(CMAKE_CROSSCOMPILING)
+  set(FULLACT_BUILD_TESTS OFF)
+  set(FULLACT_BUILD_BENCH OFF)
+  set(FULLACT_BUILD_BOARDS OFF)
+endif()
 option(FULLACT_BUILD_TESTS "Build the unit and closed-loop tests" ON)
 option(FULLACT_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(FULLACT_BUILD_BOARDS "Build the host boards (SITL, fullact_eval)" ON)
@@ -50,6 +57,13 @@ add_subdirectory(src)
 add_library(fullact INTERFACE)
 add_library(fullact::fullact ALIAS fullact)
 target_link_libraries(fullact INTERFACE ${FULLACT_MODULES})
+
+# The flight replay format and player: host boards and the firmware image share it.
+add_subdirectory(boards/replay)
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(boards/qemu/mps2-an386)
+  return()  # (nothing below is for a bare-metal target)
+endif()
 
 # ---- host boards ----------------------------------------------------------------------------------
 # boards/common (parameter files on a host) needs nothing but the library; the tests use it too.

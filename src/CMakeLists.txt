@@ -37,7 +37,7 @@ function(fullact_add_module name)
   set(FULLACT_MODULES ${FULLACT_MODULES} ${target} PARENT_SCOPE)
 endfunction()
 
-fullact_add_module(parameters SOURCES parameters/Parameters.cpp)
+fullact_add_module(parameters SOURCES parameters/Parameters.cpp parameters/ParamsTextWriter.cpp)
 if(FULLACT_BOARD_PARAM_FILE)
   target_include_directories(fullact_parameters PUBLIC
     $<BUILD_INTERFACE:${FULLACT_BOARD_PARAM_DIR}>

@@ -1,8 +1,7 @@
 #include "fullact/parameters/Parameters.hpp"
 
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <limits>
 
 namespace fullact {
 
@@ -164,31 +163,130 @@ bool copyField(const Field& f, char* out, size_t cap) {
   return true;
 }
 
+// Numbers are parsed here rather than by strtol / strtof: the C library's strtof may take heap
+// memory for a value with many digits (newlib's does), and the firmware has no heap.
 bool parseLong(const Field& f, long lo, long hi, long* out) {
-  char buf[24];
-  if (!copyField(f, buf, sizeof(buf))) {
+  const char* p = f.begin;
+  const char* const end = f.begin + f.len;
+  const bool neg = p < end && *p == '-';
+  if (p < end && (*p == '-' || *p == '+')) {
+    ++p;
+  }
+  if (p == end) {
     return false;
   }
-  char* end = nullptr;
-  const long v = std::strtol(buf, &end, 10);
-  if (end == buf || *end != '\0' || v < lo || v > hi) {
+  long v = 0;
+  for (; p < end; ++p) {
+    if (*p < '0' || *p > '9' || v > 100000000L) {  // (no valid field is that long)
+      return false;
+    }
+    v = v * 10 + (*p - '0');
+  }
+  v = neg ? -v : v;
+  if (v < lo || v > hi) {
     return false;
   }
   *out = v;
   return true;
 }
 
+bool matchWord(const char* p, const char* end, const char* word) {
+  for (; *word != '\0'; ++p, ++word) {
+    if (p == end || (*p | 0x20) != *word) {
+      return false;
+    }
+  }
+  return p == end;
+}
+
+// Decimal floating point (optional sign, digits with an optional point, optional exponent), or
+// inf / infinity / nan. The first 19 significant digits are kept exactly; m * 10^e is then formed
+// in double, exactly when m < 2^53 and |e| <= 22 (so the float is correctly rounded), within a few
+// double ulps otherwise.
 bool parseFloat(const Field& f, float* out) {
-  char buf[48];
-  if (!copyField(f, buf, sizeof(buf))) {
+  const char* p = f.begin;
+  const char* const end = f.begin + f.len;
+  const bool neg = p < end && *p == '-';
+  if (p < end && (*p == '-' || *p == '+')) {
+    ++p;
+  }
+  if (matchWord(p, end, "inf") || matchWord(p, end, "infinity")) {
+    *out = neg ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+    return true;
+  }
+  if (matchWord(p, end, "nan")) {
+    *out = std::numeric_limits<float>::quiet_NaN();
+    return true;
+  }
+  uint64_t m = 0;
+  int digits = 0;  // significant digits kept in m
+  int exp10 = 0;
+  bool any = false;
+  bool point = false;
+  for (; p < end; ++p) {
+    if (*p == '.' && !point) {
+      point = true;
+      continue;
+    }
+    if (*p < '0' || *p > '9') {
+      break;
+    }
+    any = true;
+    if (m == 0 && *p == '0') {
+      exp10 -= point ? 1 : 0;  // leading zeros
+      continue;
+    }
+    if (digits < 19) {
+      m = m * 10 + static_cast<uint64_t>(*p - '0');
+      ++digits;
+      exp10 -= point ? 1 : 0;
+    } else {
+      exp10 += point ? 0 : 1;  // digits past the 19th only scale
+    }
+  }
+  if (!any) {
     return false;
   }
-  char* end = nullptr;
-  const float v = std::strtof(buf, &end);
-  if (end == buf || *end != '\0') {
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool eneg = p < end && *p == '-';
+    if (p < end && (*p == '-' || *p == '+')) {
+      ++p;
+    }
+    if (p == end) {
+      return false;
+    }
+    int e = 0;
+    for (; p < end; ++p) {
+      if (*p < '0' || *p > '9') {
+        return false;
+      }
+      e = e < 10000 ? e * 10 + (*p - '0') : e;
+    }
+    exp10 += eneg ? -e : e;
+  }
+  if (p != end) {
     return false;
   }
-  *out = v;
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  double v = static_cast<double>(m);
+  if (m != 0) {
+    // Beyond float's range either way: no need to scale further.
+    exp10 = exp10 > 60 ? 60 : (exp10 < -80 ? -80 : exp10);
+    while (exp10 > 22) {
+      v *= 1e22;
+      exp10 -= 22;
+    }
+    while (exp10 < -22) {
+      v /= 1e22;
+      exp10 += 22;
+    }
+    v = exp10 >= 0 ? v * kPow10[exp10] : v / kPow10[-exp10];
+  }
+  const auto fv = static_cast<float>(v);  // (out of float's range: infinity, refused later)
+  *out = neg ? -fv : fv;
   return true;
 }
 
@@ -373,50 +471,6 @@ Result loadParamsText(ParameterStore& store, const char* text, size_t len, Param
     *applied = count;
   }
   return r;
-}
-
-Result writeParamsText(const ParameterStore& store, char* buf, size_t cap, size_t* needed,
-                       const ParamWriteOptions& options) {
-  size_t total = 0;
-  auto emit = [&](const char* fmt, auto... args) {
-    char* dst = (buf != nullptr && total < cap) ? buf + total : nullptr;
-    const size_t room = (dst != nullptr) ? cap - total : 0;
-    const int n = std::snprintf(dst, room, fmt, args...);
-    if (n > 0) {
-      total += static_cast<size_t>(n);
-    }
-  };
-  emit(
-      "# Onboard parameters for Vehicle %u\n#\n# Stack: FullAct\n#\n"
-      "# Vehicle-Id Component-Id Name Value Type\n",
-      static_cast<unsigned>(options.vehicle_id));
-  for (size_t i = 0; i < kParamCount; ++i) {
-    const ParamId id = static_cast<ParamId>(i);
-    if (options.only_changed && store.isDefault(id)) {
-      continue;
-    }
-    const ParamMeta& m = kParamMeta[i];
-    if (m.type == ParamType::INT32) {
-      emit("%u\t%u\t%s\t%ld\t%d\n", static_cast<unsigned>(options.vehicle_id),
-           static_cast<unsigned>(options.component_id), m.name, static_cast<long>(store.getInt(id)),
-           kMavParamTypeInt32);
-    } else {
-      // %.9g round-trips every float exactly.
-      emit("%u\t%u\t%s\t%.9g\t%d\n", static_cast<unsigned>(options.vehicle_id),
-           static_cast<unsigned>(options.component_id), m.name,
-           static_cast<double>(store.getFloat(id)), kMavParamTypeReal32);
-    }
-  }
-  if (needed != nullptr) {
-    *needed = total;
-  }
-  if (buf != nullptr && cap > 0 && total >= cap) {
-    buf[cap - 1] = '\0';
-  }
-  if (total + 1 > cap) {
-    return Result::failure("buffer too small for the parameter file");
-  }
-  return Result::success();
 }
 
 }  // namespace fullact

@@ -1,0 +1,11 @@
+# Fails when the firmware image has a heap: _sbrk, malloc or operator new among its symbols.
+execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${ELF}")
+endif()
+foreach(s _sbrk _sbrk_r malloc _malloc_r calloc realloc _Znwj _Znaj)
+  if(syms MATCHES "[ \t]${s}\n")
+    message(FATAL_ERROR "${ELF} links ${s}: the firmware must not use a heap")
+  endif()
+endforeach()
+message(STATUS "no heap in ${ELF}: no _sbrk, malloc or operator new")
