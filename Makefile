@@ -3,12 +3,15 @@ MAKEFLAGS += --no-print-directory
 # `make test` runs every test (release build with gcc, then an ASan/UBSan build with clang, so both
 # compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources,
 # `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys).
+# `make firmware` builds the Cortex-M4F image (build/firmware) and runs it under QEMU; `make
+# firmware-bench` prints its cost figures (instructions from QEMU -icount, not cycles).
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
 CMAKE_GEN ?= -G "Unix Makefiles"
 
-.PHONY: all deps configure build test test-release test-asan bench sitl eval docs format clean
+.PHONY: all deps configure build test test-release test-asan bench sitl eval docs format clean \
+        firmware firmware-build firmware-bench
 
 all: build
 
@@ -23,7 +26,7 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-test-release: build
+test-release: build firmware-build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 $(ASAN)/CMakeCache.txt:
@@ -36,6 +39,28 @@ test-asan: deps $(ASAN)/CMakeCache.txt
 	  ctest --output-on-failure -j$(JOBS) -LE no_sanitize
 
 test: test-release test-asan
+
+# The firmware image (Cortex-M4F, QEMU mps2-an386): its own cross build dir.
+FIRMWARE ?= build/firmware
+FW_IMAGE  = $(FIRMWARE)/boards/qemu/mps2-an386/fullact_firmware.elf
+QEMU_RUN  = qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -icount shift=0
+
+$(FIRMWARE)/CMakeCache.txt:
+	@cmake -S . -B $(FIRMWARE) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/cmake/toolchain-arm-none-eabi.cmake >/dev/null
+
+firmware-build: deps $(FIRMWARE)/CMakeCache.txt
+	@cmake --build $(FIRMWARE) -j$(JOBS)
+
+firmware: firmware-build
+	@$(QEMU_RUN) -semihosting-config enable=on,target=native,arg=bench -kernel $(FW_IMAGE)
+
+firmware-bench: firmware-build build
+	@mkdir -p out/firmware
+	@$(BUILD)/boards/sitl/runner/fullact_sitl --quiet --scenario test/firmware/replay_flight.yaml \
+	  --out out/firmware/run --record out/firmware/flight.rep >/dev/null
+	@python3 boards/qemu/mps2-an386/firmware_bench.py $(FW_IMAGE) \
+	  $(FIRMWARE)/boards/qemu/mps2-an386/fullact_firmware.map out/firmware/flight.rep
 
 bench: build
 	@for b in $(BUILD)/test/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2 || exit 1; done

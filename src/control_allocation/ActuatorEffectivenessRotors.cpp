@@ -1,19 +1,16 @@
 #include "fullact/control_allocation/ActuatorEffectivenessRotors.hpp"
 
-#include <cstring>
-
 #include "fullact/control_allocation/ControlAllocator.hpp"
 
 namespace fullact {
 
 uint32_t ActuatorEffectivenessRotors::geometryGeneration(const ParameterStore& store) {
-  // The sum of the change counters of every geometry parameter changes whenever one of them does.
-  uint32_t g = 0;
-  for (size_t i = 0; i < kParamCount; ++i) {
-    const char* name = kParamMeta[i].name;
-    if (std::strncmp(name, "CA_ROTOR", 8) == 0 || std::strcmp(name, "CA_R_REV") == 0) {
-      g += store.generation(static_cast<ParamId>(i));
-    }
+  // The sum of the change counters of every geometry parameter (CA_ROTOR_COUNT, CA_R_REV and the
+  // consecutive CA_ROTORn_* rows) changes whenever one of them does.
+  uint32_t g = store.generation(ParamId::CA_ROTOR_COUNT) + store.generation(ParamId::CA_R_REV);
+  for (size_t i = paramIndex(ParamId::CA_ROTOR0_PX); i <= paramIndex(ParamId::CA_ROTOR11_MIN);
+       ++i) {
+    g += store.generation(static_cast<ParamId>(i));
   }
   return g;
 }

@@ -135,11 +135,15 @@ ControlAllocator::Rotors ControlAllocator::allocateSequentialDesaturation(const 
 
   // Gain k such that u + k v brings the saturated rotors back inside [lo, upper] (sum of the most
   // negative and the most positive needed gain, so saturations on both sides partly cancel).
+  // An entry below the pseudo-inverse's round-off (relative to its largest entry) is an exact 0
+  // computed in float: dividing by it would follow the round-off (a fused multiply-add makes such a
+  // 0 come out as 3.8e-7 on a Cortex-M4F, where x86 without FMA gets 0).
+  const float tiny = kPseudoInverseRoundOff * P.cwiseAbs().maxCoeff();
   auto gain = [&](const Rotors& v, const Rotors& u, const Rotors& upper) {
     float k_min = 0.f;
     float k_max = 0.f;
     for (int i = 0; i < n; ++i) {
-      if (std::fabs(v(i)) < 1e-7f) {
+      if (std::fabs(v(i)) <= tiny) {
         continue;
       }
       float k = 0.f;

@@ -25,13 +25,9 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
   if (costs_changed_) {
     for (int l = 0; l < levels_; ++l) {
       ncost_[l] = 0;
-      for (int j = 0; j < kMaxVars; ++j) {
-        cost_dense_[l][j] = j < n_ + 2 * m_ ? costOf(l, j) : S(0);
-      }
       for (int j = 0; j < n_ + 2 * m_; ++j) {
         if (costOf(l, j) != 0) {
-          cost_val_[l][ncost_[l]] = costOf(l, j);
-          cost_var_[l][ncost_[l]++] = j;
+          cost_var_[l][ncost_[l]++] = static_cast<unsigned char>(j);
         }
       }
     }
@@ -267,7 +263,7 @@ template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::atBestBounds(int l) const {
   for (int k = 0; k < ncost_[l]; ++k) {
     const int j = cost_var_[l][k];
-    const S target = cost_val_[l][k] > 0 ? lowerOf(j) : upperOf(j);
+    const S target = costOf(l, j) > 0 ? lowerOf(j) : upperOf(j);
     if (basic_[j] || value_(j) != target) {
       return false;
     }
@@ -304,7 +300,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
       if (!isCandidate(j)) {  // (fixed, or fixed by its bounds)
         continue;
       }
-      const S c = cost_val_[l][k];
+      const S c = costOf(l, j);
       const S v = state_[j] == kAtUpper ? -c : (state_[j] == kAtLower ? c : -std::fabs(c));
       improving = improving || v < -tol;
     }
@@ -314,7 +310,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
     }
     for (int k = 0; k < ncost_[l]; ++k) {
       const int j = cost_var_[l][k];
-      if (std::fabs(cost_val_[l][k]) > tol) {
+      if (std::fabs(costOf(l, j)) > tol) {
         clearRate(j);
       }
     }
@@ -324,12 +320,19 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCosts(int l) {
-  for (int j = 0; j < kMaxVars; ++j) {
-    rc_[j] = cost_dense_[l][j];
+  for (int j = 0; j < kPricedVars; ++j) {
+    rc_[j] = S(0);
+  }
+  for (int j = 0; j < n_; ++j) {
+    rc_[j] = c_(l, j);
+  }
+  for (int i = 0; i < m_; ++i) {  // an elastic pair's weight, on p and on q
+    rc_[n_ + i] = w_(l, i);
+    rc_[n_ + m_ + i] = w_(l, i);
   }
   // Usually few basic variables carry a cost on a given level.
   for (int i = 0; i < m_; ++i) {
-    const S cb = cost_dense_[l][basis_[i]];
+    const S cb = costOf(l, basis_[i]);
     if (cb != 0) {
       subtractRow(cb, i);
     }

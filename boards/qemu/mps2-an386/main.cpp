@@ -172,7 +172,12 @@ int play(const char* in_path, replay::ByteSink* sink, const replay::Forced* forc
   replay::Record r;
   const char* why = "";
   int64_t updates = 0;
+  bool painted = false;
   while (reader.next(r, &why)) {
+    if (r.kind == replay::Kind::Update && !painted) {
+      board::paintStack();  // after init(): from here on the high-water is the updates'
+      painted = true;
+    }
     if (r.kind == replay::Kind::End) {
       board::close(in);
       board::writeInt("replay: updates", updates);
@@ -324,11 +329,10 @@ int benchCommand(int argc, char** argv) {
 
   printSize("update stack_bytes (hover, push, rebuild)", board::stackUsed());
   if (argc > 1) {
-    board::paintStack();
     g_all = Stats{};
     g_saturated = Stats{};
     const int rc = play(argv[1], nullptr, nullptr);
-    printSize("update stack_bytes (recorded flight)", board::stackUsed());
+    printSize("update stack_bytes (recorded flight, below the replay loop)", board::stackUsed());
     if (rc != 0) {
       return rc;
     }

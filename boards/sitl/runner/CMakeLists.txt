@@ -6,10 +6,11 @@ add_library(fullact_sitl_runner STATIC
   Sequencer.cpp
   SampleBuilder.cpp
   RunWriter.cpp
-  SitlRunner.cpp)
+  SitlRunner.cpp
+  ReplayRecorder.cpp)
 target_include_directories(fullact_sitl_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fullact_sitl_runner PUBLIC fullact::fullact fullact_sim fullact_sitl_log
-                      fullact_sitl_scenario fullact_board_common)
+                      fullact_sitl_scenario fullact_board_common fullact_replay)
 target_compile_options(fullact_sitl_runner PRIVATE ${FULLACT_WARNINGS})
 
 add_executable(fullact_sitl main.cpp)

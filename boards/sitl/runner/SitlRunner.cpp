@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "ReplayRecorder.hpp"
 #include "SampleBuilder.hpp"
 
 namespace fullact::sitl {
@@ -55,9 +56,15 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
 
   SitlVehicle vehicle;
   std::string why;
-  if (!vehicle.setUp(sc, variant, opt, why) || !vehicle.launch(sc.initial_in_air, why)) {
+  ReplayRecorder recorder;
+  if (!vehicle.setUp(sc, variant, opt, why) ||
+      (!opt.record.empty() && !recorder.open(opt.record, vehicle.parameters(), why)) ||
+      !vehicle.launch(sc.initial_in_air, why)) {
     res.error = why;
     return res;
+  }
+  if (recorder.isOpen()) {
+    recorder.launch(sc.initial_in_air, estimateOf(vehicle.simulator().state()));
   }
   RunWriter writer;
   auto stop = [&res, &writer](std::string error) {
@@ -91,6 +98,16 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
     }
 
     const FlightControllerOutput& out = vehicle.control();
+    if (recorder.isOpen()) {  // (the inputs of this update, in the order they reached it)
+      recorder.parametersChanged(vehicle.parameters());
+      if (step.activated != nullptr) {
+        recorder.setpoint(waypointSetpoint(*step.activated));
+      }
+      if (step.land) {
+        recorder.land();
+      }
+      recorder.update(t_us, vehicle.lastEstimate());
+    }
 
     if (k % log_every == 0) {
       const LogSample s = buildLogSample(t_us, truthOf(vehicle.simulator()), fc.state(), out,
@@ -123,7 +140,8 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
 
   res.summary.setWallTime(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
-  if (!writer.finish(res.summary, vehicle.parameters(), why)) {
+  if (!writer.finish(res.summary, vehicle.parameters(), why) ||
+      (recorder.isOpen() && !recorder.close(why))) {
     return stop(why);
   }
   res.files = writer.files();

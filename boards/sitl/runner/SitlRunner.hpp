@@ -22,6 +22,7 @@ namespace fullact::sitl {
 
 struct RunOptions : SetupOptions {
   std::string out_dir;   // created if missing; empty: no files written (tests)
+  std::string record;    // replay file of the controller's inputs (ReplayRecorder); empty: none
   bool realtime{false};  // pace simulated time to the wall clock
   bool progress{false};  // progress lines on stderr for long runs
   // Called with every logged sample (closed-loop tests assert on the time series).

@@ -127,7 +127,8 @@ uint64_t SitlVehicle::timeUs() const {
 }
 
 const FlightControllerOutput& SitlVehicle::control() {
-  const FlightControllerOutput& out = fc_.update(timeUs(), estimateOf(sim_.measuredState()));
+  estimate_ = estimateOf(sim_.measuredState());
+  const FlightControllerOutput& out = fc_.update(timeUs(), estimate_);
   for (int i = 0; i < sim::kMaxRotors; ++i) {
     u_[static_cast<size_t>(i)] = i < out.count ? out.u[static_cast<size_t>(i)] : 0.0;
   }

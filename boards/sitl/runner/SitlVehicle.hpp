@@ -56,6 +56,8 @@ class SitlVehicle {
   // One controller update at the plant's time on the measured (noisy) state; the rotor commands
   // are kept for advance().
   const FlightControllerOutput& control();
+  // The measured state the last control() flew on (what a replay records).
+  const VehicleState& lastEstimate() const { return estimate_; }
   // One plant step with the commands of the last control().
   void advance() { sim_.step(u_); }
 
@@ -74,6 +76,7 @@ class SitlVehicle {
   FlightController fc_{store_};
   sim::Simulator sim_;
   sim::Commands u_{};
+  VehicleState estimate_{};
   std::string airframe_;
   uint64_t seed_{0};
 };

@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--variant", variant_label,
                  "fly one of the scenario's variants by label, or 'all' for each in DIR/<label>");
   app.add_flag("--realtime", realtime, "pace the simulation to the wall clock");
+  std::string record;
+  app.add_option("--record", record,
+                 "write the controller's inputs to FILE (replay format, boards/replay/Replay.hpp)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   // CLI11 reports a bad command line by throwing: caught here, where it is called. --help exits 0,
   // any other parse error 2 (bad input, as a refused scenario file or --set).
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
   RunOptions opt;
   opt.realtime = realtime;
   opt.progress = !quiet;
+  opt.record = record;
   if (seed_opt->count() > 0) {
     opt.seed = seed;
   }

@@ -82,6 +82,8 @@ class ControlAllocator {
  public:
   static constexpr int kMaxPivots = 64;
   static constexpr float kSaturationTolerance = 1e-5f;
+  // Relative size of a pseudo-inverse entry that counts as 0 (float round-off of the 6 x 6 solve).
+  static constexpr float kPseudoInverseRoundOff = 1e-5f;
 
   // Pivot budget of the prioritised method's LP, in [1, kMaxPivots] (default kMaxPivots): a board
   // with a tighter rate-loop budget lowers it, and tests use it to reach the limit on purpose.

@@ -213,13 +213,13 @@ class LexicographicSimplex {
   bool basic_[dim(kMaxVars)]{};
   S up_[dim(kPricedVars)]{};  // pricing multipliers by state (setRate), 0 unless a candidate
   S inside_[dim(kPricedVars)]{};
-  int cost_var_[dim(kMaxLevels)][dim(kMaxVars)]{};  // per level, the variables with a non-zero cost
-  S cost_val_[dim(kMaxLevels)][dim(kMaxVars)]{};
+  // Per level, the variables with a non-zero cost (their costs: costOf), as small indices: the
+  // lists are most of the solver's memory otherwise.
+  static_assert(kMaxVars <= 255, "variable indices must fit a byte");
+  unsigned char cost_var_[dim(kMaxLevels)][dim(kMaxVars)]{};
   int ncost_[dim(kMaxLevels)]{};
-  S cost_dense_[dim(kMaxLevels)]
-               [dim(kMaxVars)]{};  // costOf(l, j) for every variable (0 past the last)
-  bool costs_changed_{true};       // cost_var_ must be rebuilt
-  int level_{0};                   // the level being optimized
+  bool costs_changed_{true};  // cost_var_ must be rebuilt
+  int level_{0};              // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
   State state_[dim(kMaxVars)]{};
 };
