@@ -16,7 +16,7 @@ run = subprocess.run(
      "-icount", "shift=0", "-semihosting-config",
      "enable=on,target=native,arg=bench " + record, "-kernel", image],
     capture_output=True, text=True, timeout=600)
-out = run.stdout
+out = run.stdout + run.stderr  # (QEMU writes the semihosting console to either)
 if run.returncode != 0:
     sys.exit("firmware bench failed (exit %d):\n%s%s" % (run.returncode, out, run.stderr))
 values = {}
