@@ -37,7 +37,7 @@ function(fullact_add_module name)
   set(FULLACT_MODULES ${FULLACT_MODULES} ${target} PARENT_SCOPE)
 endfunction()
 
-fullact_add_module(parameters SOURCES parameters/Parameters.cpp)
+fullact_add_module(parameters SOURCES parameters/Parameters.cpp parameters/ParamsTextWriter.cpp)
 if(FULLACT_BOARD_PARAM_FILE)
   target_include_directories(fullact_parameters PUBLIC
     $<BUILD_INTERFACE:${FULLACT_BOARD_PARAM_DIR}>
@@ -75,6 +75,9 @@ fullact_add_module(land_detector
   SOURCES land_detector/LandDetector.cpp land_detector/LandDetectorConfig.cpp
   DEPENDS parameters)
 fullact_add_module(derivative_estimator SOURCES derivative_estimator/DerivativeEstimator.cpp)
+fullact_add_module(failure_detector
+  SOURCES failure_detector/FailureDetector.cpp failure_detector/FailureDetectorConfig.cpp
+  DEPENDS parameters)
 fullact_add_module(commander
   SOURCES commander/Commander.cpp commander/CommanderConfig.cpp
   DEPENDS parameters takeoff land_detector)
@@ -82,6 +85,7 @@ fullact_add_module(flight_controller
   SOURCES flight_controller/FlightController.cpp flight_controller/FlightControllerConfig.cpp
           flight_controller/LoopTimer.cpp
   DEPENDS parameters lateral_limit position_control attitude_setpoint thrust_setpoint
-          attitude_control rate_control control_allocation commander derivative_estimator)
+          attitude_control rate_control control_allocation commander derivative_estimator
+          failure_detector)
 
 set(FULLACT_MODULES ${FULLACT_MODULES} PARENT_SCOPE)

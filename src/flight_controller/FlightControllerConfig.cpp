@@ -19,10 +19,10 @@ Result FlightControllerParams::validate() const {
 }
 
 Result FlightControllerConfig::validate() const {
-  const Result parts[] = {controller.validate(),        position.validate(),
-                          attitude_setpoint.validate(), thrust_setpoint.validate(),
-                          attitude.validate(),          rate.validate(),
-                          allocation.validate(),        commander.validate()};
+  const Result parts[] = {
+      controller.validate(),      position.validate(),  attitude_setpoint.validate(),
+      thrust_setpoint.validate(), attitude.validate(),  rate.validate(),
+      allocation.validate(),      commander.validate(), failure_detector.validate()};
   for (const Result& r : parts) {
     if (!r) {
       return r;
@@ -49,6 +49,7 @@ void readParams(const ParameterStore& store, FlightControllerConfig& out) {
   readParams(store, out.rate);
   readParams(store, out.allocation);
   readParams(store, out.commander);
+  readParams(store, out.failure_detector);
 }
 
 }  // namespace fullact

@@ -87,6 +87,12 @@ bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant, cons
     why = std::string("flight controller: ") + r.message;
     return false;
   }
+  reported_.clear();
+  for (const auto& f : sc.failures) {
+    if (f.detected && f.efficiency <= 0.0) {
+      reported_.push_back({f.rotor, f.time_s});
+    }
+  }
   sim::State start;
   start.position = toVec(sc.initial_position);
   start.velocity = toVec(sc.initial_velocity);
@@ -127,7 +133,13 @@ uint64_t SitlVehicle::timeUs() const {
 }
 
 const FlightControllerOutput& SitlVehicle::control() {
-  const FlightControllerOutput& out = fc_.update(timeUs(), estimateOf(sim_.measuredState()));
+  estimate_ = estimateOf(sim_.measuredState());
+  uint32_t dead = 0;
+  for (const Reported& f : reported_) {
+    if (sim_.time() >= f.time_s) dead |= 1u << f.rotor;
+  }
+  fc_.reportRotorFailures(dead);
+  const FlightControllerOutput& out = fc_.update(timeUs(), estimate_);
   for (int i = 0; i < sim::kMaxRotors; ++i) {
     u_[static_cast<size_t>(i)] = i < out.count ? out.u[static_cast<size_t>(i)] : 0.0;
   }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ParameterLayers.hpp"
 #include "fullact/flight_controller/FlightController.hpp"
@@ -56,6 +57,8 @@ class SitlVehicle {
   // One controller update at the plant's time on the measured (noisy) state; the rotor commands
   // are kept for advance().
   const FlightControllerOutput& control();
+  // The measured state the last control() flew on (what a replay records).
+  const VehicleState& lastEstimate() const { return estimate_; }
   // One plant step with the commands of the last control().
   void advance() { sim_.step(u_); }
 
@@ -74,6 +77,13 @@ class SitlVehicle {
   FlightController fc_{store_};
   sim::Simulator sim_;
   sim::Commands u_{};
+  VehicleState estimate_{};
+  // The dead rotors the board's motor feedback reports (failures[].detected), and from when.
+  struct Reported {
+    int rotor;
+    double time_s;
+  };
+  std::vector<Reported> reported_;
   std::string airframe_;
   uint64_t seed_{0};
 };

@@ -493,7 +493,8 @@ bool readFailures(Reader& r, const YAML::Node& n, Scenario& sc) {
     fail.line = Reader::lineOf(n[i]);
     long long rotor = 0;
     if (!r.open(n[i], "failures[]", index("failures", i), s) || !r.integer(s, "rotor", rotor) ||
-        !r.get(s, "time_s", fail.time_s) || !r.get(s, "efficiency", fail.efficiency)) {
+        !r.get(s, "time_s", fail.time_s) || !r.get(s, "efficiency", fail.efficiency) ||
+        !r.get(s, "detected", fail.detected)) {
       return false;
     }
     fail.rotor = static_cast<int>(rotor);

@@ -84,6 +84,7 @@ struct ScenarioRotorFailure {
   double time_s{0};
   double efficiency{0};  // remaining thrust fraction, 0 = dead rotor
   int line{0};
+  bool detected{false};  // a dead rotor is reported to the controller (FA_FD_DELAY later)
 };
 
 struct ScenarioSensorNoise {

@@ -180,6 +180,11 @@ std::vector<ScenarioKey> buildTable() {
                  key("failures[].time_s", T::Number, "s", 0, 0, kMaxTime, "when the rotor fails")),
              "[0, `duration_s`]"),
       key("failures[].efficiency", T::Number, "-", 0, 0, 1, "remaining thrust fraction"),
+      key("failures[].detected", T::Bool, "", 0, 0, 0,
+          "true: a dead rotor (`efficiency` 0) is reported to the controller's failure detector, "
+          "which takes it out of the allocation after `FA_FD_DELAY` (a partial loss is never "
+          "reported, as an ESC cannot see it). Off by default: see docs/control.md, \"Rotor "
+          "failures\", for why the detected case does not hover yet"),
 
       section("sensor_noise", T::Mapping, "no noise", "below",
               "Standard deviations of white noise added to the state the controller sees (the "

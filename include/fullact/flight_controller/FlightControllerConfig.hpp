@@ -8,6 +8,7 @@
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/commander/Commander.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
+#include "fullact/failure_detector/FailureDetector.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact/position_control/PositionControl.hpp"
 #include "fullact/rate_control/RateControl.hpp"
@@ -36,6 +37,7 @@ struct FlightControllerConfig {
   RateControlParams rate;
   ControlAllocatorParams allocation;
   CommanderParams commander;
+  FailureDetectorParams failure_detector;
 
   // The first refusal of any part, its message naming the parameter.
   Result validate() const;

@@ -314,3 +314,65 @@ TEST(BoundedPush, MinimumTiltPushingOnAWallNeverFlips) {
     }
   }
 }
+
+namespace {
+
+// The paper hexarotor holding (0, 0, -3) in minimum-tilt; rotor `rotor` dies at 5 s; it lands at
+// the end (25 s).
+std::string rotorFailure(int rotor, bool detected) {
+  return R"(
+name: rotor_failure
+airframe: ../../airframes/paper_hexa.params
+duration_s: 30
+initial: {position: [0, 0, -3], in_air: true}
+parameters: {FA_ATT_MODE: 1}
+waypoints:
+  acceptance_m: 0.2
+  hold_s: 20
+  points:
+    - [0, 0, -3, 0]
+land_at_end: true
+failures: [{rotor: )" +
+         std::to_string(rotor) +
+         ", time_s: 5, efficiency: 0, detected: " + (detected ? "true" : "false") + "}]\n";
+}
+
+}  // namespace
+
+// Undetected (the default), the allocation keeps commanding the dead rotor: the hexarotor holds its
+// point and lands on command, but its heading turns (measured: up to 9.9 rad/s, 1.68 m; see
+// docs/control.md, "Rotor failures"). Pinned so a change in either direction is noticed.
+TEST(RotorFailure, UndetectedTheHexaHoldsItsPointAndLandsWhileItsHeadingTurns) {
+  const Flight f = fly(scenario(rotorFailure(0, false)));
+  double max_dist = 0.0, max_rate = 0.0;
+  for (const LogSample& s : f.samples) {
+    if (seconds(s) > 5.0 && seconds(s) < 24.0) {
+      max_dist = std::max(max_dist, std::hypot(s.position[0], s.position[1]));
+      max_rate = std::max(max_rate, std::fabs(s.rates[2]));
+    }
+  }
+  EXPECT_LT(max_dist, 2.0);
+  EXPECT_GT(max_rate, 3.0);  // the heading is not held
+  EXPECT_LT(max_rate, 15.0);
+  EXPECT_GT(f.samples.back().position[2], -0.05);  // on the ground
+  EXPECT_EQ(f.samples.back().motors[1], 0.0);      // and disarmed
+}
+
+// Detected, the controller takes the rotor out after FA_FD_DELAY (0.1 s): commanded until then (at
+// its limit, since it gives nothing), never after.
+TEST(RotorFailure, DetectedTheRotorLeavesTheAllocationAfterTheDelay) {
+  for (int rotor : {0, 3}) {
+    SCOPED_TRACE("rotor " + std::to_string(rotor));
+    const Flight f = fly(scenario(rotorFailure(rotor, true)));
+    bool commanded_before = false;
+    for (const LogSample& s : f.samples) {
+      const double t = seconds(s);
+      const double u = s.motors[static_cast<size_t>(rotor)];
+      if (t > 5.02 && t < 5.09 && u > 0.5) commanded_before = true;
+      if (t > 5.102) {
+        ASSERT_EQ(u, 0.0) << "t = " << t;
+      }
+    }
+    EXPECT_TRUE(commanded_before);
+  }
+}

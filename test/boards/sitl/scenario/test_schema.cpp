@@ -193,6 +193,7 @@ TEST(ScenarioSchema, DefaultsAreTheStructDefaults) {
       {"external_forces[].force_n", force.force_n[0]},
       {"external_forces[].torque_nm", force.torque_nm[0]},
       {"failures[].efficiency", failure.efficiency},
+      {"failures[].detected", failure.detected ? 1.0 : 0.0},
       {"sensor_noise.position_m", sc.sensor_noise.position_m},
       {"sensor_noise.velocity_mps", sc.sensor_noise.velocity_mps},
       {"sensor_noise.attitude_deg", sc.sensor_noise.attitude_deg},
