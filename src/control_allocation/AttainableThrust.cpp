@@ -112,6 +112,7 @@ bool LateralLimitBuilder::step(const Effectiveness& eff, LateralThrustLimit& out
     return true;
   }
   const bool lps = eff.valid() && eff.fullyActuated();
+  lp_.setWarmStart(true);
   // Without full actuation there is no lateral thrust: every cell is 0, no LP, all at once.
   for (int k = 0; (k < cells || !lps) && !done(); ++k, ++next_) {
     const int i = next_ / LateralThrustLimit::kNormalLevels;

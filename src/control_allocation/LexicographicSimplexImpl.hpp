@@ -33,7 +33,11 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
     }
     costs_changed_ = false;
   }
-  initialize();  // (level 0's reduced costs are fresh)
+  last_warm_ = warm_ && has_basis_ && initializeFromBasis();
+  if (!last_warm_) {
+    initialize();
+  }
+  has_basis_ = true;  // (level 0's reduced costs are fresh)
 
   S col[dim(kMaxRows)];
   // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
@@ -45,13 +49,10 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
   for (int j = 0; j < kPricedVars; ++j) {
     clearRate(j);
   }
-  for (int j = 0; j < n_; ++j) {
-    if (upperOf(j) - lowerOf(j) > 0) {
+  for (int j = 0; j < n_ + 2 * m_; ++j) {  // the non-basic variables that can move
+    if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
       setRate(j);
     }
-  }
-  for (int i = 0; i < m_; ++i) {  // the slack of each row that is not basic, at 0
-    setRate(basis_[i] < n_ + m_ ? n_ + m_ + i : n_ + i);
   }
   bool fresh = true;  // the level's reduced costs were just computed, not updated
   bool moved = true;  // the iterate changed since the level was last checked for its best bounds
@@ -246,6 +247,149 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
   }
   level_ = 0;
   refreshReducedCosts(0);
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBasis() {
+  int old_basis[dim(kMaxRows)];
+  bool slack_row[dim(kMaxRows)];  // row i's basic variable was one of its own slacks p_i, q_i
+  for (int i = 0; i < m_; ++i) {
+    old_basis[i] = basis_[i];
+    slack_row[i] = false;
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (old_basis[i] >= n_) {
+      const int k = old_basis[i] < n_ + m_ ? old_basis[i] - n_ : old_basis[i] - n_ - m_;
+      slack_row[k] = true;
+    }
+  }
+  for (int j = 0; j < kMaxVars; ++j) {
+    basic_[j] = false;
+  }
+  // Non-basic structurals where they were: at the same bound, or inside at the same value.
+  for (int j = 0; j < n_; ++j) {
+    const S lo = lo_(j);
+    const S hi = hi_(j);
+    lo_v_[j] = lo;
+    hi_v_[j] = hi;
+    const S prev = state_[j] == kAtLower ? lo : (state_[j] == kAtUpper ? hi : value_(j));
+    const S v = prev < lo ? lo : (prev > hi ? hi : prev);
+    value_(j) = v;
+    state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
+  }
+  for (int j = n_; j < n_ + 2 * m_; ++j) {
+    lo_v_[j] = 0;
+    hi_v_[j] = std::numeric_limits<S>::infinity();
+    value_(j) = 0;
+    state_[j] = kAtLower;
+  }
+  // [A | I] and the right-hand side with every structural at its value; the basic structurals'
+  // values are then the right-hand side after elimination, so their own values are taken out.
+  S rhs[dim(kMaxRows)];
+  for (int i = 0; i < m_; ++i) {
+    S r = b_(i);
+    for (int j = 0; j < n_; ++j) {
+      T_(i, j) = A_(i, j);
+      r -= A_(i, j) * value_(j);
+    }
+    for (int k = 0; k < m_; ++k) {
+      T_(i, n_ + k) = k == i ? S(1) : S(0);
+    }
+    rhs[i] = r;
+  }
+  for (int i = 0; i < m_; ++i) {  // (basic structurals contribute through beta, not value_)
+    const int j = old_basis[i];
+    if (j < n_) {
+      for (int r = 0; r < m_; ++r) {
+        rhs[r] += A_(r, j) * value_(j);
+      }
+    }
+  }
+  // Gauss-Jordan on the old basic structural columns with complete pivoting: each step takes the
+  // largest entry over the columns still to enter and the free rows (not a slack's). A slack's
+  // unit column stays untouched, since its row is never a pivot row.
+  bool taken[dim(kMaxRows)];
+  bool pending[dim(kMaxRows)];  // old_basis[b] is a structural still to enter
+  int structurals = 0;
+  for (int i = 0; i < m_; ++i) {
+    taken[i] = slack_row[i];
+    pending[i] = old_basis[i] < n_;
+    structurals += pending[i] ? 1 : 0;
+  }
+  const S ptol = SimplexTolerances<S>::pivot;
+  // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
+  // carry more round-off than a cold start's, so it is not used.
+  const S kWarmPivot = S(1e-2);
+  for (int step = 0; step < structurals; ++step) {
+    int r = -1;
+    int j = -1;
+    S best = kWarmPivot;
+    for (int b = 0; b < m_; ++b) {
+      if (!pending[b]) {
+        continue;
+      }
+      for (int i = 0; i < m_; ++i) {
+        const S a = std::fabs(T_(i, old_basis[b]));
+        if (!taken[i] && a > best) {
+          best = a;
+          r = i;
+          j = b;
+        }
+      }
+    }
+    if (r < 0) {
+      return false;  // singular for these coefficients
+    }
+    pending[j] = false;
+    j = old_basis[j];
+    taken[r] = true;
+    const S inv = S(1) / T_(r, j);
+    S* const trow = T_.data() + r * kMaxCols;
+    for (int c = 0; c < kMaxCols; ++c) {
+      trow[c] *= inv;
+    }
+    rhs[r] *= inv;
+    for (int i = 0; i < m_; ++i) {
+      const S f = T_(i, j);
+      if (i == r || f == 0) {
+        continue;
+      }
+      S* const ti = T_.data() + i * kMaxCols;
+      for (int c = 0; c < kMaxCols; ++c) {
+        ti[c] -= f * trow[c];
+      }
+      rhs[i] -= f * rhs[r];
+      T_(i, j) = 0;
+    }
+    T_(r, j) = 1;
+    setBasic(r, j);
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (!slack_row[i]) {
+      // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
+      // round-off only: x() clamps into the bounds, which would break the rows by as much.)
+      const int j = basis_[i];
+      const S tol = S(0.1) * ptol;
+      if (rhs[i] < lo_(j) - tol || rhs[i] > hi_(j) + tol) {
+        return false;
+      }
+      beta_(i) = rhs[i];
+      continue;
+    }
+    // A slack row keeps the slack of the sign that is feasible (as in initialize).
+    const S sign = rhs[i] >= 0 ? S(1) : S(-1);
+    if (sign < 0) {
+      S* const ti = T_.data() + i * kMaxCols;
+      for (int c = 0; c < kMaxCols; ++c) {
+        ti[c] = -ti[c];
+      }
+    }
+    setBasic(i, sign > 0 ? n_ + m_ + i : n_ + i);
+    beta_(i) = sign * rhs[i];
+  }
+  level_ = 0;
+  refreshReducedCosts(0);
+  return true;
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>

@@ -1,6 +1,7 @@
 // ns per allocation: paper hexarotor (6 rotors) and omnidirectional octorotor (8 rotors), each
 // method, on a fixed set of random demands that are not attainable (the slow path) and on
-// attainable ones.
+// attainable ones; the prioritised method warm-started (default) and cold. hexa6_flight: a
+// recorded flight's demand sequence in order (flight_demands.hpp), most of it saturated.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "../control_allocation/airframe_files.hpp"
+#include "flight_demands.hpp"
 #include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
 
@@ -42,7 +44,8 @@ std::vector<Demand> demands(ControlAllocator& a, bool feasible) {
   return out;
 }
 
-void runAllocation(benchmark::State& state, const char* file, AllocationMethod m, bool feasible) {
+void runAllocation(benchmark::State& state, const char* file, AllocationMethod m, bool feasible,
+                   bool warm = true) {
   ControlAllocator a;
   if (!a.setEffectiveness(test::loadEffectiveness(file))) {
     state.SkipWithError("no valid effectiveness");
@@ -50,6 +53,7 @@ void runAllocation(benchmark::State& state, const char* file, AllocationMethod m
   }
   const std::vector<Demand> set = demands(a, feasible);
   a.setMethod(m);
+  a.setWarmStart(warm);
   size_t k = 0;
   double pivots = 0.;
   for (auto _ : state) {
@@ -99,6 +103,32 @@ void allocationLatency(benchmark::State& state, const char* file) {
   state.counters["max_ns"] = at(1.0);
 }
 
+// The flight's demands in their order; counters: pivots per call and the saturated share.
+void flightSequence(benchmark::State& state, bool warm) {
+  const std::vector<test::FlightDemand> seq = test::recordFlightDemands();
+  ControlAllocator a;
+  if (seq.empty() || !a.setEffectiveness(test::loadEffectiveness("paper_hexa.params"))) {
+    state.SkipWithError("flight not recorded");
+    return;
+  }
+  a.setWarmStart(warm);
+  size_t saturated = 0;
+  for (const test::FlightDemand& d : seq) {
+    saturated += a.allocate(d.torque, d.thrust).saturated ? 1u : 0u;
+  }
+  size_t k = 0;
+  double pivots = 0.;
+  for (auto _ : state) {
+    const test::FlightDemand& d = seq[k];
+    k = k + 1 == seq.size() ? 0 : k + 1;
+    const AllocationOutput out = a.allocate(d.torque, d.thrust);
+    pivots += out.iterations;
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["pivots"] = benchmark::Counter(pivots, benchmark::Counter::kAvgIterations);
+  state.counters["saturated"] = static_cast<double>(saturated) / static_cast<double>(seq.size());
+}
+
 void lateralTable(benchmark::State& state, const char* file) {
   const Effectiveness eff = test::loadEffectiveness(file);
   LateralThrustLimit lim;
@@ -111,8 +141,12 @@ void lateralTable(benchmark::State& state, const char* file) {
 
 BENCHMARK_CAPTURE(runAllocation, hexa6_prioritized_infeasible, "paper_hexa.params",
                   AllocationMethod::Prioritized, false);
+BENCHMARK_CAPTURE(runAllocation, hexa6_prioritized_cold_infeasible, "paper_hexa.params",
+                  AllocationMethod::Prioritized, false, false);
 BENCHMARK_CAPTURE(runAllocation, hexa6_prioritized_feasible, "paper_hexa.params",
                   AllocationMethod::Prioritized, true);
+BENCHMARK_CAPTURE(flightSequence, hexa6_flight_prioritized, true);
+BENCHMARK_CAPTURE(flightSequence, hexa6_flight_prioritized_cold, false);
 BENCHMARK_CAPTURE(runAllocation, hexa6_pinv_clip_infeasible, "paper_hexa.params",
                   AllocationMethod::PseudoInverseClip, false);
 BENCHMARK_CAPTURE(runAllocation, hexa6_seq_desat_infeasible, "paper_hexa.params",

@@ -261,6 +261,8 @@ TEST(ControlAllocator, AnIterationLimitIsReportedNotHidden) {
   const AllocationOutput full = a.allocate(torque, thrust);
   ASSERT_EQ(full.status, AllocationStatus::Ok);
   ASSERT_GT(full.iterations, 1);
+  // A new allocator: the first one would start this demand from its optimal basis (no pivot).
+  a = makeAllocator("paper_hexa.params");
   ASSERT_TRUE(a.setPivotLimit(1));
   const AllocationOutput cut = a.allocate(torque, thrust);
   EXPECT_EQ(cut.status, AllocationStatus::IterationLimit);

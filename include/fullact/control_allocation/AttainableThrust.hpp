@@ -43,7 +43,7 @@ class LateralLimitBuilder {
   using Lp = LexicographicSimplex<float, 5, kMaxRotors, 2>;
   int next_{kCells};
   float start_[kMaxRotors]{};  // the previous cell's commands (warm start)
-  Lp lp_{};
+  Lp lp_{};  // (warm-started: neighbouring cells share most of their optimal basis)
 };
 
 // Fills `out` with attainableLateralThrust on its direction x normal-thrust grid, in one go

@@ -80,6 +80,8 @@ struct AllocationOutput {
 
 class ControlAllocator {
  public:
+  ControlAllocator() { lp_.setWarmStart(true); }
+
   static constexpr int kMaxPivots = 64;
   static constexpr float kSaturationTolerance = 1e-5f;
   // Relative size of a pseudo-inverse entry that counts as 0 (float round-off of the 6 x 6 solve).
@@ -89,6 +91,11 @@ class ControlAllocator {
   // with a tighter rate-loop budget lowers it, and tests use it to reach the limit on purpose.
   Result setPivotLimit(int pivots);
   int pivotLimit() const { return pivot_limit_; }
+
+  // The prioritised method's LP starts from the basis the previous call ended on (default on:
+  // successive rate-loop demands are close, so it usually needs a pivot or two instead of about
+  // ten); off, every call starts cold from the pseudo-inverse. Same optimum either way.
+  void setWarmStart(bool on) { lp_.setWarmStart(on); }
 
   // Takes a copy of the effectiveness (valid() required).
   Result setEffectiveness(const Effectiveness& effectiveness);

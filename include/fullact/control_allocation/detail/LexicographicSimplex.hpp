@@ -60,7 +60,11 @@ class LexicographicSimplex {
 
   // Starts a new problem of `rows` rows, `structs` structural variables, `levels` objectives. All
   // coefficients, costs and weights are zero, bounds [0, 0], every x_j starts at its lower bound.
+  // The last solve's basis is kept for a warm start when the dimensions stay the same.
   void reset(int rows, int structs, int levels) {
+    if (rows != m_ || structs != n_) {
+      has_basis_ = false;
+    }
     m_ = rows;
     n_ = structs;
     levels_ = levels;
@@ -100,6 +104,16 @@ class LexicographicSimplex {
     start_(col) = v;
     has_start_ = true;
   }
+
+  // Warm start (off by default): solve() then starts from the basis the previous solve ended on,
+  // refactored for the current coefficients, its non-basic variables where they were (at the same
+  // bound, or at the same value inside new bounds). Successive problems that differ a little (a
+  // rate loop's demands, neighbouring cells of a table) then need few pivots. When that basis is
+  // singular or infeasible for the new problem, or there is none, the solve starts cold (all-slack
+  // basis, x at setStart). Either way the optimum is the same problem's.
+  void setWarmStart(bool on) { warm_ = on; }
+  void forgetBasis() { has_basis_ = false; }
+  bool lastSolveWarm() const { return last_warm_; }
 
   Status solve(int max_iterations);
 
@@ -156,6 +170,9 @@ class LexicographicSimplex {
   }
 
   void initialize();
+  // The previous solve's basis for the current coefficients (see setWarmStart); false (nothing
+  // usable) when it is singular or a basic variable would leave its bounds.
+  bool initializeFromBasis();
 
   // Fixes the candidates whose reduced cost on the finished level is significant: they are no
   // longer candidates (their multipliers become 0) until the end of the solve. Fixed-width array
@@ -198,6 +215,9 @@ class LexicographicSimplex {
   Eigen::Matrix<S, kMaxStruct, 1> hi_;
   Eigen::Matrix<S, kMaxStruct, 1> start_;
   bool has_start_{false};
+  bool warm_{false};
+  bool has_basis_{false};  // basis_, state_ and value_ hold the end of a solve of these dimensions
+  bool last_warm_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
   S rc_[dim(kPricedVars)]{};  // reduced costs on the level being optimized (0 past kMaxVars)
