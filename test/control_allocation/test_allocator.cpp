@@ -315,3 +315,45 @@ TEST(ControlAllocator, BadInput) {
     }
   }
 }
+
+// The warm start (from the previous call's basis) reaches the cold start's optimum: the same
+// achieved wrench on a random walk of demands with jumps (successive demands close, as in flight,
+// and unrelated ones), on every priority; and it needs far fewer pivots on the walk.
+TEST(ControlAllocator, WarmStartReachesTheColdOptimum) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  for (const char* file : {"paper_hexa.params", "omni_octo.params"}) {
+    for (int prio = 0; prio < 4; ++prio) {
+      ControlAllocator warm = makeAllocator(file);
+      ControlAllocator cold = makeAllocator(file);
+      cold.setWarmStart(false);
+      ASSERT_TRUE(warm.setParams({warm.method(), static_cast<AllocationPriority>(prio)}));
+      ASSERT_TRUE(cold.setParams({cold.method(), static_cast<AllocationPriority>(prio)}));
+      Vec3 t(0.f, 0.f, 0.f);
+      Vec3 f(0.f, 0.f, -0.5f);
+      int warm_pivots = 0;
+      int cold_pivots = 0;
+      int saturated = 0;
+      for (int k = 0; k < 3000; ++k) {
+        if (k % 300 == 0) {  // a jump
+          t = Vec3(0.4f * U(rng), 0.4f * U(rng), 0.2f * U(rng));
+          f = Vec3(0.4f * U(rng), 0.4f * U(rng), -0.5f + 0.4f * U(rng));
+        } else {
+          t += 0.01f * Vec3(U(rng), U(rng), 0.5f * U(rng));
+          f += 0.005f * Vec3(U(rng), U(rng), U(rng));
+        }
+        const AllocationOutput w = warm.allocate(t, f);
+        const AllocationOutput c = cold.allocate(t, f);
+        ASSERT_EQ(w.status, AllocationStatus::Ok) << file << " prio " << prio << " k " << k;
+        ASSERT_EQ(c.status, AllocationStatus::Ok) << file << " prio " << prio << " k " << k;
+        ASSERT_LT((wrenchOf(w) - wrenchOf(c)).cwiseAbs().maxCoeff(), 1e-4f)
+            << file << " prio " << prio << " k " << k;
+        warm_pivots += w.iterations;
+        cold_pivots += c.iterations;
+        saturated += c.saturated ? 1 : 0;
+      }
+      EXPECT_GT(saturated, 1000) << file << " prio " << prio;  // the LP path is exercised
+      EXPECT_LT(warm_pivots, cold_pivots / 3) << file << " prio " << prio;
+    }
+  }
+}
