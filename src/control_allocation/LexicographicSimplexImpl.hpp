@@ -283,69 +283,58 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     value_(j) = 0;
     state_[j] = kAtLower;
   }
-  // [A | I] and the right-hand side with every structural at its value; the basic structurals'
-  // values are then the right-hand side after elimination, so their own values are taken out.
+  // [A | I], and the right-hand side less the non-basic structurals at their values (the basic
+  // ones' values are that right-hand side after the elimination).
+  for (int i = 0; i < m_; ++i) {
+    if (old_basis[i] < n_) {
+      basic_[old_basis[i]] = true;  // (setBasic below fills the rest)
+    }
+  }
   S rhs[dim(kMaxRows)];
   for (int i = 0; i < m_; ++i) {
     S r = b_(i);
     for (int j = 0; j < n_; ++j) {
       T_(i, j) = A_(i, j);
-      r -= A_(i, j) * value_(j);
+      r -= basic_[j] ? S(0) : A_(i, j) * value_(j);
     }
     for (int k = 0; k < m_; ++k) {
       T_(i, n_ + k) = k == i ? S(1) : S(0);
     }
     rhs[i] = r;
   }
-  for (int i = 0; i < m_; ++i) {  // (basic structurals contribute through beta, not value_)
-    const int j = old_basis[i];
-    if (j < n_) {
-      for (int r = 0; r < m_; ++r) {
-        rhs[r] += A_(r, j) * value_(j);
-      }
-    }
-  }
-  // Gauss-Jordan on the old basic structural columns with complete pivoting: each step takes the
-  // largest entry over the columns still to enter and the free rows (not a slack's). A slack's
-  // unit column stays untouched, since its row is never a pivot row.
+  // Gauss-Jordan on the old basic structural columns, each on the free row (not a slack's, not yet
+  // pivoted) where its entry is largest. A slack's unit column stays untouched, since its row is
+  // never a pivot row.
   bool taken[dim(kMaxRows)];
-  bool pending[dim(kMaxRows)];  // old_basis[b] is a structural still to enter
-  int structurals = 0;
   for (int i = 0; i < m_; ++i) {
     taken[i] = slack_row[i];
-    pending[i] = old_basis[i] < n_;
-    structurals += pending[i] ? 1 : 0;
   }
   const S ptol = SimplexTolerances<S>::pivot;
+  const int used = n_ + m_;  // (the stored columns past these are 0)
   // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
   // carry more round-off than a cold start's, so it is not used.
   const S kWarmPivot = S(1e-2);
-  for (int step = 0; step < structurals; ++step) {
+  for (int b = 0; b < m_; ++b) {
+    const int j = old_basis[b];
+    if (j >= n_) {
+      continue;
+    }
     int r = -1;
-    int j = -1;
     S best = kWarmPivot;
-    for (int b = 0; b < m_; ++b) {
-      if (!pending[b]) {
-        continue;
-      }
-      for (int i = 0; i < m_; ++i) {
-        const S a = std::fabs(T_(i, old_basis[b]));
-        if (!taken[i] && a > best) {
-          best = a;
-          r = i;
-          j = b;
-        }
+    for (int i = 0; i < m_; ++i) {
+      const S a = std::fabs(T_(i, j));
+      if (!taken[i] && a > best) {
+        best = a;
+        r = i;
       }
     }
     if (r < 0) {
-      return false;  // singular for these coefficients
+      return false;  // singular or ill-conditioned for these coefficients
     }
-    pending[j] = false;
-    j = old_basis[j];
     taken[r] = true;
     const S inv = S(1) / T_(r, j);
     S* const trow = T_.data() + r * kMaxCols;
-    for (int c = 0; c < kMaxCols; ++c) {
+    for (int c = 0; c < used; ++c) {
       trow[c] *= inv;
     }
     rhs[r] *= inv;
@@ -355,7 +344,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
         continue;
       }
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < kMaxCols; ++c) {
+      for (int c = 0; c < used; ++c) {
         ti[c] -= f * trow[c];
       }
       rhs[i] -= f * rhs[r];
@@ -380,7 +369,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     const S sign = rhs[i] >= 0 ? S(1) : S(-1);
     if (sign < 0) {
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < kMaxCols; ++c) {
+      for (int c = 0; c < used; ++c) {
         ti[c] = -ti[c];
       }
     }
