@@ -123,7 +123,7 @@ bool ControlAllocator::inBounds(const Rotors& u, float tol) const {
 }
 
 ControlAllocator::Rotors ControlAllocator::allocatePseudoInverseClip(const Wrench& d) const {
-  const Rotors u = eff_.pseudoInverse() * d;
+  const Rotors u = eff_.pseudoInverseTimes(d);
   return u.cwiseMax(eff_.uMin()).cwiseMin(eff_.uMax());
 }
 
@@ -191,12 +191,11 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
                                                                AllocationStatus& status) {
   const int n = eff_.rotorCount();
   const auto& B = eff_.matrix();
-  const auto& P = eff_.pseudoInverse();
   const Rotors& lo = eff_.uMin();
   const Rotors& hi = eff_.uMax();
-  const Rotors u_pinv = P * d;
+  const Rotors u_pinv = eff_.pseudoInverseTimes(d);
   iterations = 0;
-  if (inBounds(u_pinv, 0.f) && (B * u_pinv - d).cwiseAbs().maxCoeff() < 1e-6f) {
+  if (inBounds(u_pinv, 0.f) && (eff_.wrenchOf(u_pinv) - d).cwiseAbs().maxCoeff() < 1e-6f) {
     return u_pinv;
   }
 
@@ -269,7 +268,7 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
   // The simplex ends on a vertex (many rotors at a limit). Among the commands that produce the same
   // wrench, move along the segment toward the pseudo-inverse of that wrench as far as the box
   // allows: smoother commands, identical achieved wrench.
-  const Rotors u_ref = P * (B * u_lp);
+  const Rotors u_ref = eff_.pseudoInverseTimes(eff_.wrenchOf(u_lp));
   float t = 0.f;
   for (int j = 0; j < n; ++j) {
     const float span = u_lp(j) - u_ref(j);
@@ -308,7 +307,7 @@ AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& t
   for (int i = n; i < kMaxRotors; ++i) {
     u(i) = 0.f;
   }
-  const Wrench achieved = eff_.matrix() * u;
+  const Wrench achieved = eff_.wrenchOf(u);
   out.count = n;
   Eigen::Map<Rotors>(out.u.data()) = u;
   out.torque_achieved = achieved.head<3>();

@@ -103,4 +103,20 @@ const char* Effectiveness::actuationMessage() const {
          "applies";
 }
 
+Effectiveness::Wrench Effectiveness::wrenchOf(const RotorVector& u) const {
+  Wrench w = Wrench::Zero();
+  for (int j = 0; j < count_; ++j) {
+    w += normalized_.col(j) * u(j);
+  }
+  return w;
+}
+
+Effectiveness::RotorVector Effectiveness::pseudoInverseTimes(const Wrench& w) const {
+  RotorVector u = RotorVector::Zero();
+  for (int j = 0; j < count_; ++j) {
+    u(j) = pinv_.row(j).dot(w.transpose());
+  }
+  return u;
+}
+
 }  // namespace fullact

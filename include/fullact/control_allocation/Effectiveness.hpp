@@ -39,6 +39,13 @@ class Effectiveness {
   const Matrix& physicalMatrix() const { return physical_; }    // N m and N
   const PseudoInverse& pseudoInverse() const { return pinv_; }  // Moore-Penrose, of matrix()
 
+  // matrix() u and pseudoInverse() w over the configured rotors only (the other columns and rows
+  // are 0; entries >= rotorCount() of the result are 0): half the products of the 12-rotor
+  // maximum for a hexarotor, in the allocator's per-call path.
+  using Wrench = Eigen::Matrix<float, 6, 1>;
+  Wrench wrenchOf(const RotorVector& u) const;
+  RotorVector pseudoInverseTimes(const Wrench& w) const;
+
   // Command bounds per rotor; unused rotors have [0, 0].
   const RotorVector& uMin() const { return u_min_; }
   const RotorVector& uMax() const { return u_max_; }
