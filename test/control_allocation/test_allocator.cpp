@@ -261,6 +261,8 @@ TEST(ControlAllocator, AnIterationLimitIsReportedNotHidden) {
   const AllocationOutput full = a.allocate(torque, thrust);
   ASSERT_EQ(full.status, AllocationStatus::Ok);
   ASSERT_GT(full.iterations, 1);
+  // A new allocator: the first one would start this demand from its optimal basis (no pivot).
+  a = makeAllocator("paper_hexa.params");
   ASSERT_TRUE(a.setPivotLimit(1));
   const AllocationOutput cut = a.allocate(torque, thrust);
   EXPECT_EQ(cut.status, AllocationStatus::IterationLimit);
@@ -312,4 +314,72 @@ TEST(ControlAllocator, BadInput) {
       EXPECT_FLOAT_EQ(o.u[static_cast<size_t>(i)], ref.u[static_cast<size_t>(i)]);
     }
   }
+}
+
+// The first priority level's achieved torque (its axes only) split into the scale along its demand
+// and the distance from the demand's line.
+struct FirstLevel {
+  float scale;
+  float across;
+};
+FirstLevel firstLevel(const ControlAllocator& a, const Vec3& demand, const AllocationOutput& o) {
+  Eigen::Vector3f dv = demand;
+  Eigen::Vector3f av = o.torque_achieved;
+  if (a.levelOf(kYaw) != 0) {
+    dv.z() = 0.f;
+    av.z() = 0.f;
+  }
+  const float s = av.dot(dv) / dv.squaredNorm();
+  return {s, (av - s * dv).norm()};
+}
+
+// The warm start (from the previous call's basis) reaches the cold start's optimum on a random walk
+// of demands with jumps (successive demands close, as in flight, and unrelated ones), on every
+// priority, with far fewer pivots. On every call the first level is a non-negative multiple of its
+// demand (under 1e-5 off its line). The whole achieved wrench agrees with the cold one within 1e-4
+// on all but a few calls (none in the gcc release build; in the clang sanitizer build two of
+// 24,000, where the cold solve's ~15 pivots left its first level about 1e-5 off the demand's line,
+// the warm one on it, and the lower levels then differed).
+TEST(ControlAllocator, WarmStartReachesTheColdOptimum) {
+  int differ = 0;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  for (const char* file : {"paper_hexa.params", "omni_octo.params"}) {
+    for (int prio = 0; prio < 4; ++prio) {
+      ControlAllocator warm = makeAllocator(file);
+      ControlAllocator cold = makeAllocator(file);
+      cold.setWarmStart(false);
+      ASSERT_TRUE(warm.setParams({warm.method(), static_cast<AllocationPriority>(prio)}));
+      ASSERT_TRUE(cold.setParams({cold.method(), static_cast<AllocationPriority>(prio)}));
+      Vec3 t(0.f, 0.f, 0.f);
+      Vec3 f(0.f, 0.f, -0.5f);
+      int warm_pivots = 0;
+      int cold_pivots = 0;
+      int saturated = 0;
+      for (int k = 0; k < 3000; ++k) {
+        if (k % 300 == 0) {  // a jump
+          t = Vec3(0.4f * U(rng), 0.4f * U(rng), 0.2f * U(rng));
+          f = Vec3(0.4f * U(rng), 0.4f * U(rng), -0.5f + 0.4f * U(rng));
+        } else {
+          t += 0.01f * Vec3(U(rng), U(rng), 0.5f * U(rng));
+          f += 0.005f * Vec3(U(rng), U(rng), U(rng));
+        }
+        const AllocationOutput w = warm.allocate(t, f);
+        const AllocationOutput c = cold.allocate(t, f);
+        ASSERT_EQ(w.status, AllocationStatus::Ok) << file << " prio " << prio << " k " << k;
+        ASSERT_EQ(c.status, AllocationStatus::Ok) << file << " prio " << prio << " k " << k;
+        const FirstLevel fw = firstLevel(warm, t, w);
+        ASSERT_LT(fw.across, 1e-5f) << file << " prio " << prio << " k " << k;
+        // (The scale of a demand near zero carries the round-off of the division: only its sign.)
+        ASSERT_GE(fw.scale, -1e-5f) << file << " prio " << prio << " k " << k;
+        differ += (wrenchOf(w) - wrenchOf(c)).cwiseAbs().maxCoeff() < 1e-4f ? 0 : 1;
+        warm_pivots += w.iterations;
+        cold_pivots += c.iterations;
+        saturated += c.saturated ? 1 : 0;
+      }
+      EXPECT_GT(saturated, 1000) << file << " prio " << prio;  // the LP path is exercised
+      EXPECT_LT(warm_pivots, cold_pivots / 3) << file << " prio " << prio;
+    }
+  }
+  EXPECT_LE(differ, 6);
 }
