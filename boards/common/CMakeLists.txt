@@ -1,5 +1,5 @@
 # board: common -- host-side helpers shared by the boards (parameter files, docs generator).
-add_library(fullact_board_common STATIC param_file.cpp)
+add_library(fullact_board_common STATIC param_file.cpp host_io.cpp)
 add_library(fullact::board_common ALIAS fullact_board_common)
 target_include_directories(fullact_board_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fullact_board_common PUBLIC fullact::fullact)

@@ -1,9 +1,9 @@
 // Writes the parameter reference (docs/parameters.md) from the parameter table: to the file given
 // as the only argument, or to stdout.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
+#include "host_io.hpp"
 #include "param_file.hpp"
 
 int main(int argc, char** argv) {
@@ -12,10 +12,10 @@ int main(int argc, char** argv) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(argv[1], std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) {
-    std::fprintf(stderr, "cannot write %s\n", argv[1]);
+  fullact::board::OutputFile out;
+  std::string why;
+  if (!out.open(argv[1], why) || !out.write(text, why) || !out.commit(why)) {
+    std::fprintf(stderr, "%s\n", why.c_str());
     return 1;
   }
   return 0;

@@ -1,8 +1,9 @@
 #include "param_file.hpp"
 
+#include "host_io.hpp"
+
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -17,13 +18,13 @@ ParamFileResult loadParamString(ParameterStore& store, const std::string& text,
   if (!r) {
     out.ok = false;
     std::ostringstream msg;
-    msg << origin;
+    msg << echo(origin, 256);
     if (err.line > 0) {
       msg << ":" << err.line;
     }
     msg << ": " << r.message;
     if (err.name[0] != '\0') {
-      msg << " (" << err.name << ")";
+      msg << " (" << echo(err.name) << ")";
     }
     out.error = msg.str();
   }
@@ -32,13 +33,12 @@ ParamFileResult loadParamString(ParameterStore& store, const std::string& text,
 
 ParamFileResult loadParamFile(ParameterStore& store, const std::string& path,
                               const ParamLoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return {false, path + ": cannot open", 0};
+  std::string text;
+  std::string why;
+  if (!readInputFile(path, text, why)) {
+    return {false, why, 0};
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return loadParamString(store, ss.str(), path, options);
+  return loadParamString(store, text, path, options);
 }
 
 std::string paramsToString(const ParameterStore& store, const ParamWriteOptions& options) {
@@ -52,13 +52,10 @@ std::string paramsToString(const ParameterStore& store, const ParamWriteOptions&
 
 ParamFileResult saveParamFile(const ParameterStore& store, const std::string& path,
                               const ParamWriteOptions& options) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    return {false, path + ": cannot open for writing", 0};
-  }
-  out << paramsToString(store, options);
-  if (!out) {
-    return {false, path + ": write failed", 0};
+  OutputFile out;
+  std::string why;
+  if (!out.open(path, why) || !out.write(paramsToString(store, options), why) || !out.commit(why)) {
+    return {false, why, 0};
   }
   return {true, "", kParamCount};
 }

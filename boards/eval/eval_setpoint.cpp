@@ -1,12 +1,13 @@
 #include "eval_setpoint.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
 
+#include "eval_keys.hpp"
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
+#include "host_io.hpp"
 #include "ops_allocation.hpp"
 
 namespace fullact::eval {
@@ -15,46 +16,12 @@ namespace {
 
 using nlohmann::json;
 
-std::string quoted(const char* key) { return std::string("\"") + key + "\""; }
-
-bool number(const json& req, const char* key, float fallback, float lo, float hi, float& out,
-            std::string& why) {
-  if (!req.contains(key)) {
-    out = fallback;
-    return true;
-  }
-  const json& v = req[key];
-  if (!v.is_number()) {
-    why = quoted(key) + " must be a number";
-    return false;
-  }
-  const double d = v.get<double>();
-  if (!std::isfinite(d) || d < lo || d > hi) {
-    why = quoted(key) + " must be finite and within [" + std::to_string(lo) + ", " +
-          std::to_string(hi) + "]";
-    return false;
-  }
-  out = static_cast<float>(d);
-  return true;
-}
-
-template <int N>
-bool vector(const json& req, const char* key, Eigen::Matrix<float, N, 1>& out, std::string& why) {
-  const json& v = req[key];
-  if (!v.is_array() || v.size() != N) {
-    why = quoted(key) + " must be an array of " + std::to_string(N) + " numbers";
-    return false;
-  }
-  for (int i = 0; i < N; ++i) {
-    const json& e = v[static_cast<size_t>(i)];
-    if (!e.is_number() || !std::isfinite(e.get<double>())) {
-      why = quoted(key) + " must hold finite numbers";
-      return false;
-    }
-    out[i] = e.get<float>();
-  }
-  return true;
-}
+constexpr double kPiD = 3.14159265358979323846;
+// Ranges of docs/eval.md: wide enough for any unit of thrust (normalized, m/s^2, N of a small
+// vehicle), narrow enough that the float generators answer finite numbers for all of them.
+constexpr double kMaxThrust = 1e3;
+constexpr double kMaxYaw = 4.0 * kPiD;
+constexpr double kMaxQuat = 1e3;
 
 // The value among `values` whose name is the request's string; the names are the library's
 // toString() ones, so the tool and the logs spell a strategy alike.
@@ -87,38 +54,75 @@ std::vector<Enum> allValues(int count) {
   return out;
 }
 
-// Full-pose needs a 6-D pose setpoint, which a request line has no key for.
-std::vector<AttitudeStrategy> lineStrategies() {
-  std::vector<AttitudeStrategy> out = allValues<AttitudeStrategy>(kAttitudeStrategyCount);
-  out.erase(std::remove(out.begin(), out.end(), AttitudeStrategy::FullPose), out.end());
-  return out;
-}
-
 // FA_PROJ_AXES has no name in the library; these are docs/eval.md's.
 const char* projectionName(ProjectionAxes p) {
   return p == ProjectionAxes::Setpoint ? "setpoint" : "current";
 }
 
+bool floatNumber(const json& req, const char* key, double fallback, double lo, double hi,
+                 float& out, std::string& why) {
+  double d = 0.0;
+  if (!number(req, key, true, fallback, lo, hi, d, why)) {
+    return false;
+  }
+  out = static_cast<float>(d);
+  return true;
+}
+
+// A quaternion [w, x, y, z] of any non-zero length, normalized in double (its components may be
+// larger than a float's square can hold).
+bool quaternion(const json& req, const char* key, Quat& out, std::string& why) {
+  std::vector<double> q(4);
+  if (!numbers(req, key, -kMaxQuat, kMaxQuat, q, why)) {
+    return false;
+  }
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(n >= 1e-3)) {
+    why = quoted(key) + " must be a quaternion [w, x, y, z] of length at least 1e-3";
+    return false;
+  }
+  out = Quat(static_cast<float>(q[0] / n), static_cast<float>(q[1] / n),
+             static_cast<float>(q[2] / n), static_cast<float>(q[3] / n));
+  return true;
+}
+
 json array(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// nlohmann keeps the last of two equal keys: the parser's callback sees every key, so a repeated
+// one is noticed (and the line refused) instead of silently winning.
+struct DuplicateKeys {
+  std::vector<std::set<std::string>> open;
+  std::string first;
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) {
+      open.emplace_back();
+    } else if (event == json::parse_event_t::object_end && !open.empty()) {
+      open.pop_back();
+    } else if (event == json::parse_event_t::key && !open.empty() && parsed.is_string() &&
+               !open.back().insert(parsed.get<std::string>()).second && first.empty()) {
+      first = parsed.get<std::string>();
+    }
+    return true;
+  }
+};
+
+std::string dumpSafe(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string errorLine(const std::string& why) { return dumpSafe(json{{"error", why}}); }
 
 }  // namespace
 
 bool evalSetpoint(const json& req, json& out, std::string& why) {
-  static const std::set<std::string> known = {"mode",    "thrust",     "yaw",      "q",
-                                              "lat_max", "tilt_angle", "tilt_dir", "roll",
-                                              "pitch",   "thr_mode",   "hover",    "proj"};
   if (!req.is_object()) {
     why = "each line must be a JSON object";
     return false;
   }
-  for (const auto& item : req.items()) {
-    if (known.count(item.key()) == 0) {
-      why = "unknown key \"" + item.key() + "\"";
-      return false;
-    }
-  }
-  if (!req.contains("thrust")) {
-    why = "missing key \"thrust\"";
+  if (!onlyKnownKeys(req,
+                     {"mode", "thrust", "yaw", "q", "q_pose", "lat_max", "tilt_angle", "tilt_dir",
+                      "roll", "pitch", "thr_mode", "hover", "proj"},
+                     why)) {
     return false;
   }
 
@@ -126,35 +130,36 @@ bool evalSetpoint(const json& req, json& out, std::string& why) {
   ThrustSetpointParams tp;
   float lat_max = 0.f;
   AttitudeSetpointInput in;
+  std::vector<double> thrust(3);
   const auto toStringAtt = static_cast<const char* (*)(AttitudeStrategy)>(&toString);
   const auto toStringThr = static_cast<const char* (*)(ThrustStrategy)>(&toString);
-  if (!choice(req, "mode", AttitudeStrategy::FullTilt, lineStrategies(), toStringAtt, ap.strategy,
-              why) ||
-      !number(req, "tilt_angle", 0.f, 0.f, kPi / 2.f, ap.tilt_angle, why) ||
-      !number(req, "tilt_dir", 0.f, -kPi, kPi, ap.tilt_direction, why) ||
-      !number(req, "roll", 0.f, -kPi / 2.f, kPi / 2.f, ap.roll, why) ||
-      !number(req, "pitch", 0.f, -kPi / 2.f, kPi / 2.f, ap.pitch, why) ||
+  if (!numbers(req, "thrust", -kMaxThrust, kMaxThrust, thrust, why) ||
+      !choice(req, "mode", AttitudeStrategy::FullTilt,
+              allValues<AttitudeStrategy>(kAttitudeStrategyCount), toStringAtt, ap.strategy, why) ||
+      !floatNumber(req, "tilt_angle", 0.0, 0.0, kPiD / 2.0, ap.tilt_angle, why) ||
+      !floatNumber(req, "tilt_dir", 0.0, -kPiD, kPiD, ap.tilt_direction, why) ||
+      !floatNumber(req, "roll", 0.0, -kPiD / 2.0, kPiD / 2.0, ap.roll, why) ||
+      !floatNumber(req, "pitch", 0.0, -kPiD / 2.0, kPiD / 2.0, ap.pitch, why) ||
       !choice(req, "thr_mode", ThrustStrategy::KeepVertical,
               allValues<ThrustStrategy>(kThrustStrategyCount), toStringThr, tp.strategy, why) ||
       !choice(req, "proj", ProjectionAxes::Current,
               {ProjectionAxes::Current, ProjectionAxes::Setpoint}, &projectionName, tp.projection,
               why) ||
-      !number(req, "hover", 0.5f, 1e-6f, 1.f, tp.hover_thrust, why) ||
-      !number(req, "lat_max", 0.2f, 0.f, 10.f, lat_max, why) ||
-      !vector<3>(req, "thrust", in.thrust_ned, why) ||
-      !number(req, "yaw", 0.f, -1e6f, 1e6f, in.yaw, why)) {
+      !floatNumber(req, "hover", 0.5, 1e-6, 1.0, tp.hover_thrust, why) ||
+      !floatNumber(req, "lat_max", 0.2, 0.0, 10.0, lat_max, why) ||
+      !floatNumber(req, "yaw", 0.0, -kMaxYaw, kMaxYaw, in.yaw, why)) {
     return false;
   }
-  if (req.contains("q")) {
-    Eigen::Vector4f q;
-    if (!vector<4>(req, "q", q, why)) {
-      return false;
-    }
-    if (q.norm() < 1e-3f) {
-      why = "\"q\" must be a non-zero quaternion [w, x, y, z]";
-      return false;
-    }
-    in.q_current = Quat(q[0], q[1], q[2], q[3]).normalized();
+  in.thrust_ned = Vec3(static_cast<float>(thrust[0]), static_cast<float>(thrust[1]),
+                       static_cast<float>(thrust[2]));
+  if (req.contains("q") && !quaternion(req, "q", in.q_current, why)) {
+    return false;
+  }
+  // Full-pose flies the pose's attitude; without one, level at the desired yaw (the controller's
+  // pose setpoint when no 6-D setpoint is given).
+  in.q_pose = quatFromYaw(in.yaw);
+  if (req.contains("q_pose") && !quaternion(req, "q_pose", in.q_pose, why)) {
+    return false;
   }
   LateralThrustLimit limit;
   if (const Result r = limit.setConstant(lat_max); !r) {
@@ -192,21 +197,22 @@ bool evalSetpoint(const json& req, json& out, std::string& why) {
 
 std::string evalLine(const std::string& line) {
   // nlohmann::json reports malformed text (and, on output, invalid UTF-8) by throwing: caught here,
-  // where the library is called.
-  json req;
+  // where the library is called. Its messages quote the input, so they are echoed, bounded.
   try {
-    req = json::parse(line);
-  } catch (const json::exception& e) {
-    return json{{"error", std::string("malformed JSON: ") + e.what()}}.dump();
-  }
-  json out;
-  std::string why;
-  const bool ok = (req.is_object() && req.contains("op")) ? evalAllocationOp(req, out, why)
-                                                          : evalSetpoint(req, out, why);
-  try {
-    return ok ? out.dump() : json{{"error", why}}.dump();
-  } catch (const json::exception& e) {
-    return json{{"error", std::string("cannot write the answer: ") + e.what()}}.dump();
+    DuplicateKeys duplicates;
+    json req = json::parse(line, std::ref(duplicates));
+    if (!duplicates.first.empty()) {
+      return errorLine("key \"" + board::echo(duplicates.first) + "\" given twice");
+    }
+    json out;
+    std::string why;
+    const bool ok = (req.is_object() && req.contains("op")) ? evalAllocationOp(req, out, why)
+                                                            : evalSetpoint(req, out, why);
+    return ok ? dumpSafe(out) : errorLine(why);
+  } catch (const json::parse_error& e) {
+    return errorLine("malformed JSON: " + board::echo(e.what(), 200));
+  } catch (const std::exception& e) {
+    return errorLine(std::string("cannot evaluate the line: ") + board::echo(e.what(), 200));
   }
 }
 

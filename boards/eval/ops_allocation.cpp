@@ -3,8 +3,10 @@
 #include <cmath>
 #include <map>
 
+#include "eval_keys.hpp"
 #include "fullact/control_allocation/AttainableThrust.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
+#include "host_io.hpp"
 #include "param_file.hpp"
 
 namespace fullact::eval {
@@ -17,7 +19,11 @@ struct Airframe {
   int priority{0};
 };
 
-std::string quoted(const char* key) { return std::string("\"") + key + "\""; }
+constexpr double kPiD = 3.14159265358979323846;
+// Ranges of docs/eval.md: far beyond any airframe's capacity, so a saturated answer is still an
+// answer, and small enough for the float allocation to stay finite.
+constexpr double kMaxForce = 1e4;   // N, each component
+constexpr double kMaxMoment = 1e4;  // N m, each component
 
 // Airframes are read once per path: a batch of lines usually reuses one file.
 const Airframe* airframe(const nlohmann::json& line, std::string& why) {
@@ -27,6 +33,10 @@ const Airframe* airframe(const nlohmann::json& line, std::string& why) {
     return nullptr;
   }
   const std::string path = line["airframe"].get<std::string>();
+  if (path.empty()) {
+    why = "\"airframe\" must not be empty";
+    return nullptr;
+  }
   const auto it = cache.find(path);
   if (it != cache.end()) {
     return &it->second;
@@ -46,40 +56,12 @@ const Airframe* airframe(const nlohmann::json& line, std::string& why) {
   return &cache.emplace(path, a).first->second;
 }
 
-bool vec3(const nlohmann::json& line, const char* key, Vec3& out, std::string& why) {
-  if (!line.contains(key)) {
-    why = "missing " + quoted(key);
+bool vec3(const nlohmann::json& line, const char* key, double limit, Vec3& out, std::string& why) {
+  std::vector<double> v(3);
+  if (!numbers(line, key, -limit, limit, v, why)) {
     return false;
   }
-  const auto& v = line[key];
-  if (!v.is_array() || v.size() != 3) {
-    why = quoted(key) + " must be an array of 3 numbers";
-    return false;
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (!v[static_cast<size_t>(i)].is_number()) {
-      why = quoted(key) + " must be an array of 3 numbers";
-      return false;
-    }
-    out(i) = v[static_cast<size_t>(i)].get<float>();
-    if (!std::isfinite(out(i))) {
-      why = quoted(key) + " must be finite";
-      return false;
-    }
-  }
-  return true;
-}
-
-bool number(const nlohmann::json& line, const char* key, double& out, std::string& why) {
-  if (!line.contains(key) || !line[key].is_number()) {
-    why = quoted(key) + " must be a number";
-    return false;
-  }
-  out = line[key].get<double>();
-  if (!std::isfinite(out)) {
-    why = quoted(key) + " must be finite";
-    return false;
-  }
+  out = Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
   return true;
 }
 
@@ -101,7 +83,8 @@ bool methodOf(const nlohmann::json& line, int file_default, AllocationMethod& ou
   } else if (m == "sequential_desaturation") {
     out = AllocationMethod::SequentialDesaturation;
   } else {
-    why = "unknown \"method\" '" + m + "' (prioritized, pinv_clip, sequential_desaturation)";
+    why = "unknown \"method\" '" + board::echo(m) +
+          "' (prioritized, pinv_clip, sequential_desaturation)";
     return false;
   }
   return true;
@@ -147,6 +130,17 @@ bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out, std::stri
     return false;
   }
   const std::string op = line["op"].get<std::string>();
+  if (!isAllocationOp(op)) {
+    why = "unknown \"op\" '" + board::echo(op) + "' (allocate, lateral_limit)";
+    return false;
+  }
+  const std::vector<const char*> keys =
+      op == "allocate"
+          ? std::vector<const char*>{"op", "airframe", "force_N", "moment_Nm", "method"}
+          : std::vector<const char*>{"op", "airframe", "normal_force_N", "direction"};
+  if (!onlyKnownKeys(line, keys, why)) {
+    return false;
+  }
   const Airframe* af = airframe(line, why);
   if (af == nullptr) {
     return false;
@@ -158,7 +152,8 @@ bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out, std::stri
     Vec3 force;
     Vec3 moment;
     AllocationMethod method;
-    if (!vec3(line, "force_N", force, why) || !vec3(line, "moment_Nm", moment, why) ||
+    if (!vec3(line, "force_N", kMaxForce, force, why) ||
+        !vec3(line, "moment_Nm", kMaxMoment, moment, why) ||
         !methodOf(line, af->method, method, why)) {
       return false;
     }
@@ -182,19 +177,18 @@ bool evalAllocationOp(const nlohmann::json& line, nlohmann::json& out, std::stri
            {"saturated", o.saturated}};
     return true;
   }
-  if (op == "lateral_limit") {
-    double normal = 0.0;
-    double dir = 0.0;
-    if (!number(line, "normal_force_N", normal, why) || !number(line, "direction", dir, why)) {
-      return false;
-    }
-    const float v =
-        attainableLateralThrust(eff, static_cast<float>(dir), static_cast<float>(normal) / fmax);
-    out = {{"lateral_max_N", static_cast<double>(v * fmax)}};
-    return true;
+  // lateral_limit: the normal force within what the airframe can push along its thrust axis (past
+  // it there is no answer, not a lateral capacity of 0).
+  double normal = 0.0;
+  double dir = 0.0;
+  if (!number(line, "normal_force_N", false, 0.0, 0.0, static_cast<double>(fmax), normal, why) ||
+      !number(line, "direction", false, 0.0, -4.0 * kPiD, 4.0 * kPiD, dir, why)) {
+    return false;
   }
-  why = "unknown \"op\" '" + op + "' (allocate, lateral_limit)";
-  return false;
+  const float v =
+      attainableLateralThrust(eff, static_cast<float>(dir), static_cast<float>(normal) / fmax);
+  out = {{"lateral_max_N", static_cast<double>(v * fmax)}};
+  return true;
 }
 
 }  // namespace fullact::eval

@@ -7,12 +7,16 @@
 
 namespace fullact {
 
+bool ActuatorEffectivenessRotors::isGeometryParameter(ParamId id) {
+  const char* name = paramMeta(id).name;
+  return std::strncmp(name, "CA_ROTOR", 8) == 0 || std::strcmp(name, "CA_R_REV") == 0;
+}
+
 uint32_t ActuatorEffectivenessRotors::geometryGeneration(const ParameterStore& store) {
   // The sum of the change counters of every geometry parameter changes whenever one of them does.
   uint32_t g = 0;
   for (size_t i = 0; i < kParamCount; ++i) {
-    const char* name = kParamMeta[i].name;
-    if (std::strncmp(name, "CA_ROTOR", 8) == 0 || std::strcmp(name, "CA_R_REV") == 0) {
+    if (isGeometryParameter(static_cast<ParamId>(i))) {
       g += store.generation(static_cast<ParamId>(i));
     }
   }

@@ -195,6 +195,9 @@ bool parseFloat(const Field& f, float* out) {
 // A parsed, validated line.
 struct ParsedLine {
   bool has_param{false};  // false: comment, blank or skipped unknown name
+  bool has_ids{false};    // a parameter line (even one skipped as unknown): the ids below are set
+  long vehicle{0};
+  long component{0};
   ParamId id{};
   float value{0.f};
 };
@@ -210,6 +213,10 @@ Result failLine(ParamLoadError* err, uint32_t line, const char* why) {
 Result parseLine(const char* begin, const char* end, uint32_t line_no,
                  const ParamLoadOptions& options, ParamLoadError* err, ParsedLine* out) {
   out->has_param = false;
+  out->has_ids = false;
+  if (err != nullptr) {
+    err->name[0] = '\0';  // a problem on this line names this line's parameter or none
+  }
   while (begin < end && (isSpace(*begin) || *begin == '\r')) {
     ++begin;
   }
@@ -266,6 +273,9 @@ Result parseLine(const char* begin, const char* end, uint32_t line_no,
   if (type != kMavParamTypeInt32 && type != kMavParamTypeReal32) {
     return failLine(err, line_no, "unsupported MAV_PARAM_TYPE (expected 6 = INT32 or 9 = REAL32)");
   }
+  out->has_ids = true;
+  out->vehicle = vehicle;
+  out->component = component;
   ParamId id;
   if (!findParam(name, &id)) {
     if (options.ignore_unknown) {
@@ -335,13 +345,33 @@ Result loadParamsText(ParameterStore& store, const char* text, size_t len, Param
   if (text != nullptr && std::memchr(text, '\0', len) != nullptr) {
     return failLine(err, 0, "text contains a NUL byte");
   }
+  // A UTF-8 byte order mark (editors on Windows write one) is not part of the first line.
+  if (len >= 3 && std::memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
+    text += 3;
+    len -= 3;
+  }
   // Pass 1: validate every line, remember which parameters appear (duplicates are errors).
+  // One file holds one component's parameters: ids that differ between lines are refused.
   bool seen[kParamCount] = {};
+  bool have_ids = false;
+  long vehicle = 0;
+  long component = 0;
   Result r = forEachLine(text, len, [&](const char* b, const char* e, uint32_t line_no) {
     ParsedLine pl;
     const Result lr = parseLine(b, e, line_no, options, err, &pl);
     if (!lr) {
       return lr;
+    }
+    if (pl.has_ids) {
+      if (!have_ids) {
+        have_ids = true;
+        vehicle = pl.vehicle;
+        component = pl.component;
+      } else if (pl.vehicle != vehicle) {
+        return failLine(err, line_no, "vehicle id differs from the first parameter line's");
+      } else if (pl.component != component) {
+        return failLine(err, line_no, "component id differs from the first parameter line's");
+      }
     }
     if (pl.has_param) {
       const size_t i = paramIndex(pl.id);

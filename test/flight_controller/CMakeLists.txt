@@ -28,6 +28,7 @@ target_include_directories(fullact_eigen_no_malloc PUBLIC ${board_param_dirs})
 fullact_add_test(test_flight_controller_heap LIBRARY fullact_eigen_no_malloc
                  SOURCES test_heap_free.cpp ../support/alloc_counter.cpp
                          ${PROJECT_SOURCE_DIR}/boards/common/param_file.cpp
+                         ${PROJECT_SOURCE_DIR}/boards/common/host_io.cpp
                  LABELS control)
 target_include_directories(test_flight_controller_heap PRIVATE ${PROJECT_SOURCE_DIR}/boards/common)
 fullact_add_test(test_loop_timer SOURCES test_loop_timer.cpp MODULES flight_controller

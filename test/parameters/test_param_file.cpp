@@ -86,3 +86,34 @@ TEST(ParameterDocs, CommittedFileIsUpToDate) {
       << path << " is stale: regenerate with `fullact_param_docs docs/parameters.md` or run this "
       << "test with FULLACT_UPDATE_DOCS=1";
 }
+
+// Only small regular files are read: a directory, a device or a FIFO is refused at once, naming
+// what it is (a directory used to read as an empty file, then fail on the rotor count).
+TEST(ParamFile, RefusesWhatIsNotAFile) {
+  ParameterStore p;
+  const ParamFileResult dir = loadParamFile(p, ::testing::TempDir());
+  EXPECT_FALSE(dir.ok);
+  EXPECT_NE(dir.error.find("is a directory"), std::string::npos) << dir.error;
+  const ParamFileResult dev = loadParamFile(p, "/dev/zero");
+  EXPECT_EQ(dev.error, "/dev/zero: is not a regular file (a device, FIFO or socket)");
+}
+
+// Saved whole or not at all: the file appears under its name only when written completely.
+TEST(ParamFile, SaveLeavesNoPartialFile) {
+  ParameterStore a;
+  const std::string path = tempPath("atomic.params");
+  ASSERT_TRUE(saveParamFile(a, path).ok);
+  std::ifstream part(path + ".part");
+  EXPECT_FALSE(part.good());
+  const ParamFileResult bad = saveParamFile(a, tempPath("no_such_dir/x.params"));
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("cannot create"), std::string::npos) << bad.error;
+  std::remove(path.c_str());
+}
+
+// A name that is not printable ASCII is quoted escaped and bounded in the message.
+TEST(ParamFile, MessagesEchoNamesSafely) {
+  ParameterStore p;
+  const ParamFileResult r = loadParamString(p, "1\t1\tBAD\xffNAME\t1\t9\n", "x.params");
+  EXPECT_EQ(r.error, "x.params:1: unknown parameter name (BAD\\xffNAME)");
+}

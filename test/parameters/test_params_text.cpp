@@ -221,3 +221,54 @@ TEST(ParamsText, RandomCorruptionIsAllOrNothing) {
   }
   EXPECT_GT(refused, 100);
 }
+
+// A problem on a line names that line's parameter, or none: never the previous line's.
+TEST(ParamsText, ErrorNamesOnlyItsOwnLine) {
+  ParameterStore p;
+  ParamLoadError e;
+  EXPECT_FALSE(load(p, "1\t1\tMPC_XY_P\t1\t9\nx\t1\tMPC_Z_P\t1\t9\n", &e).ok);
+  EXPECT_EQ(e.line, 2u);
+  EXPECT_STREQ(e.message, "bad vehicle id");
+  EXPECT_STREQ(e.name, "");  // the line failed before its name
+  EXPECT_FALSE(load(p, "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_Z_P\t1\n", &e).ok);
+  EXPECT_STREQ(e.name, "");
+  EXPECT_FALSE(load(p, "1\t1\tMPC_XY_P\t1\t9\n1\t1\tMPC_Z_P\tx\t9\n", &e).ok);
+  EXPECT_STREQ(e.name, "MPC_Z_P");
+}
+
+// Editors on Windows start a file with a UTF-8 byte order mark: it is not part of the first line.
+TEST(ParamsText, ByteOrderMarkIsSkipped) {
+  ParameterStore p;
+  ParamLoadError e;
+  ASSERT_TRUE(load(p, "\xEF\xBB\xBF# QGC\n1\t1\tMPC_XY_P\t1.5\t9\n", &e).ok) << e.message;
+  EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_XY_P), 1.5f);
+  ASSERT_TRUE(load(p,
+                   "\xEF\xBB\xBF"
+                   "1\t1\tMPC_Z_P\t0.5\t9\n",
+                   &e)
+                  .ok)
+      << e.message;
+  EXPECT_FLOAT_EQ(p.getFloat(ParamId::MPC_Z_P), 0.5f);
+  // Only at the start: elsewhere those bytes are not a field.
+  EXPECT_FALSE(load(p, "1\t1\tMPC_XY_P\t1\t9\n\xEF\xBB\xBF# c\n", &e).ok);
+  EXPECT_EQ(e.line, 2u);
+}
+
+// One file, one component: a line with another vehicle or component id is refused, naming it.
+TEST(ParamsText, MixedIdsAreRefused) {
+  ParameterStore p;
+  ParamLoadError e;
+  EXPECT_FALSE(load(p, "1\t1\tMPC_XY_P\t1\t9\n2\t1\tMPC_Z_P\t1\t9\n", &e).ok);
+  EXPECT_EQ(e.line, 2u);
+  EXPECT_STREQ(e.message, "vehicle id differs from the first parameter line's");
+  EXPECT_STREQ(e.name, "MPC_Z_P");
+  EXPECT_FALSE(load(p, "# c\n1\t1\tMPC_XY_P\t1\t9\n1\t154\tMPC_Z_P\t1\t9\n", &e).ok);
+  EXPECT_EQ(e.line, 3u);
+  EXPECT_STREQ(e.message, "component id differs from the first parameter line's");
+  // Skipped unknown names count too: they are lines of the file all the same.
+  ParamLoadOptions skip;
+  skip.ignore_unknown = true;
+  EXPECT_FALSE(load(p, "1\t1\tNOT_OURS\t1\t9\n1\t2\tMPC_Z_P\t1\t9\n", &e, skip).ok);
+  EXPECT_TRUE(sameValues(p, ParameterStore{}));                                   // nothing applied
+  EXPECT_TRUE(load(p, "3\t7\tMPC_XY_P\t1.25\t9\n3\t7\tMPC_Z_P\t1\t9\n", &e).ok);  // any one pair
+}

@@ -1,6 +1,7 @@
 #include "log/FlightLog.hpp"
 
-#include <cinttypes>
+#include <cfloat>
+#include <charconv>
 #include <cstdio>
 #include <functional>
 
@@ -8,21 +9,34 @@ namespace fullact::sitl {
 
 namespace {
 
-enum class ColKind { Real, Int };
+// Real: a double of the simulation; Float: a value the controller computed in float, printed as
+// that float (no digits the controller never had); Int: a whole number.
+enum class ColKind { Real, Float, Int };
+
+using Euler = std::array<double, 3>;
 
 struct Column {
   std::string name;
   ColKind kind;
-  std::function<double(const LogSample&)> get;
+  std::function<double(const LogSample&, const Euler&)> get;
 };
 
 template <size_t N>
 void addVec(std::vector<Column>& cols, const std::array<const char*, N>& names,
-            std::array<double, N> LogSample::*member) {
+            std::array<double, N> LogSample::*member, ColKind kind = ColKind::Real) {
   for (size_t i = 0; i < N; ++i) {
     cols.push_back(
-        {names[i], ColKind::Real, [member, i](const LogSample& s) { return (s.*member)[i]; }});
+        {names[i], kind, [member, i](const LogSample& s, const Euler&) { return (s.*member)[i]; }});
   }
+}
+
+// A double as ULog's float32: beyond float's range it is an infinity (a plain cast would be
+// undefined behaviour).
+float toFloat(double v) {
+  if (std::fabs(v) <= static_cast<double>(FLT_MAX) || std::isnan(v)) {
+    return static_cast<float>(v);
+  }
+  return v > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
 }
 
 // The single definition of the CSV layout: header and rows are both generated from it.
@@ -30,47 +44,64 @@ const std::vector<Column>& columns() {
   static const std::vector<Column> cols = [] {
     std::vector<Column> c;
     c.push_back({"time_us", ColKind::Int,
-                 [](const LogSample& s) { return static_cast<double>(s.time_us); }});
-    c.push_back({"t_s", ColKind::Real,
-                 [](const LogSample& s) { return static_cast<double>(s.time_us) * 1e-6; }});
-    c.push_back({"flying", ColKind::Int, [](const LogSample& s) { return s.flying ? 1.0 : 0.0; }});
+                 [](const LogSample& s, const Euler&) { return static_cast<double>(s.time_us); }});
+    // A quotient, not a product with 1e-6: 70000 us is then exactly the double nearest 0.07 s.
+    c.push_back({"t_s", ColKind::Real, [](const LogSample& s, const Euler&) {
+                   return static_cast<double>(s.time_us) / 1e6;
+                 }});
+    c.push_back({"flying", ColKind::Int,
+                 [](const LogSample& s, const Euler&) { return s.flying ? 1.0 : 0.0; }});
     addVec<3>(c, {"x", "y", "z"}, &LogSample::position);
     addVec<3>(c, {"vx", "vy", "vz"}, &LogSample::velocity);
     addVec<4>(c, {"qw", "qx", "qy", "qz"}, &LogSample::q);
-    c.push_back({"roll", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[0]; }});
-    c.push_back({"pitch", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[1]; }});
-    c.push_back({"yaw", ColKind::Real, [](const LogSample& s) { return eulerZYX(s.q)[2]; }});
+    c.push_back({"roll", ColKind::Real, [](const LogSample&, const Euler& e) { return e[0]; }});
+    c.push_back({"pitch", ColKind::Real, [](const LogSample&, const Euler& e) { return e[1]; }});
+    c.push_back({"yaw", ColKind::Real, [](const LogSample&, const Euler& e) { return e[2]; }});
     addVec<3>(c, {"rollspeed", "pitchspeed", "yawspeed"}, &LogSample::rates);
-    addVec<4>(c, {"qd_w", "qd_x", "qd_y", "qd_z"}, &LogSample::q_sp);
-    c.push_back({"roll_sp", ColKind::Real, [](const LogSample& s) { return s.roll_sp; }});
-    c.push_back({"pitch_sp", ColKind::Real, [](const LogSample& s) { return s.pitch_sp; }});
-    c.push_back({"yaw_sp", ColKind::Real, [](const LogSample& s) { return s.yaw_sp; }});
-    addVec<3>(c, {"thrust_sp_x", "thrust_sp_y", "thrust_sp_z"}, &LogSample::thrust_sp_body);
-    addVec<3>(c, {"torque_sp_x", "torque_sp_y", "torque_sp_z"}, &LogSample::torque_sp);
-    c.push_back({"motor_count", ColKind::Int,
-                 [](const LogSample& s) { return static_cast<double>(s.motor_count); }});
-    for (int i = 0; i < LogSample::kMaxMotors; ++i) {
-      c.push_back({"motor_" + std::to_string(i), ColKind::Real, [i](const LogSample& s) {
-                     return i < s.motor_count ? s.motors[static_cast<size_t>(i)] : LogSample::kNaN;
-                   }});
-    }
-    c.push_back({"att_mode", ColKind::Int,
-                 [](const LogSample& s) { return static_cast<double>(s.att_strategy); }});
-    c.push_back({"thr_mode", ColKind::Int,
-                 [](const LogSample& s) { return static_cast<double>(s.thr_strategy); }});
-    c.push_back({"tilt", ColKind::Real, [](const LogSample& s) { return s.tilt; }});
-    c.push_back({"tilt_dir", ColKind::Real, [](const LogSample& s) { return s.tilt_dir; }});
-    c.push_back({"tilt_sp", ColKind::Real, [](const LogSample& s) { return s.tilt_sp; }});
-    c.push_back({"lat_bounded", ColKind::Int,
-                 [](const LogSample& s) { return s.lat_bounded ? 1.0 : 0.0; }});
+    addVec<4>(c, {"qd_w", "qd_x", "qd_y", "qd_z"}, &LogSample::q_sp, ColKind::Float);
     c.push_back(
-        {"saturated", ColKind::Int, [](const LogSample& s) { return s.saturated ? 1.0 : 0.0; }});
-    c.push_back({"lat_thrust", ColKind::Real, [](const LogSample& s) { return s.lat_thrust; }});
-    addVec<3>(c, {"f_des_x", "f_des_y", "f_des_z"}, &LogSample::f_des);
+        {"roll_sp", ColKind::Float, [](const LogSample& s, const Euler&) { return s.roll_sp; }});
+    c.push_back(
+        {"pitch_sp", ColKind::Float, [](const LogSample& s, const Euler&) { return s.pitch_sp; }});
+    c.push_back(
+        {"yaw_sp", ColKind::Float, [](const LogSample& s, const Euler&) { return s.yaw_sp; }});
+    addVec<3>(c, {"thrust_sp_x", "thrust_sp_y", "thrust_sp_z"}, &LogSample::thrust_sp_body,
+              ColKind::Float);
+    addVec<3>(c, {"torque_sp_x", "torque_sp_y", "torque_sp_z"}, &LogSample::torque_sp,
+              ColKind::Float);
+    c.push_back({"motor_count", ColKind::Int, [](const LogSample& s, const Euler&) {
+                   return static_cast<double>(s.motor_count);
+                 }});
+    for (int i = 0; i < LogSample::kMaxMotors; ++i) {
+      c.push_back(
+          {"motor_" + std::to_string(i), ColKind::Float, [i](const LogSample& s, const Euler&) {
+             return i < s.motor_count ? s.motors[static_cast<size_t>(i)] : LogSample::kNaN;
+           }});
+    }
+    c.push_back({"att_mode", ColKind::Int, [](const LogSample& s, const Euler&) {
+                   return static_cast<double>(s.att_strategy);
+                 }});
+    c.push_back({"thr_mode", ColKind::Int, [](const LogSample& s, const Euler&) {
+                   return static_cast<double>(s.thr_strategy);
+                 }});
+    c.push_back({"tilt", ColKind::Real, [](const LogSample& s, const Euler&) { return s.tilt; }});
+    c.push_back(
+        {"tilt_dir", ColKind::Real, [](const LogSample& s, const Euler&) { return s.tilt_dir; }});
+    c.push_back(
+        {"tilt_sp", ColKind::Float, [](const LogSample& s, const Euler&) { return s.tilt_sp; }});
+    c.push_back({"lat_bounded", ColKind::Int,
+                 [](const LogSample& s, const Euler&) { return s.lat_bounded ? 1.0 : 0.0; }});
+    c.push_back({"saturated", ColKind::Int,
+                 [](const LogSample& s, const Euler&) { return s.saturated ? 1.0 : 0.0; }});
+    c.push_back({"lat_thrust", ColKind::Float,
+                 [](const LogSample& s, const Euler&) { return s.lat_thrust; }});
+    addVec<3>(c, {"f_des_x", "f_des_y", "f_des_z"}, &LogSample::f_des, ColKind::Float);
     addVec<3>(c, {"pos_sp_x", "pos_sp_y", "pos_sp_z"}, &LogSample::pos_sp);
-    c.push_back({"pos_sp_yaw", ColKind::Real, [](const LogSample& s) { return s.pos_sp_yaw; }});
-    c.push_back({"wp_index", ColKind::Int,
-                 [](const LogSample& s) { return static_cast<double>(s.waypoint_index); }});
+    c.push_back({"pos_sp_yaw", ColKind::Real,
+                 [](const LogSample& s, const Euler&) { return s.pos_sp_yaw; }});
+    c.push_back({"wp_index", ColKind::Int, [](const LogSample& s, const Euler&) {
+                   return static_cast<double>(s.waypoint_index);
+                 }});
     addVec<3>(c, {"wind_x", "wind_y", "wind_z"}, &LogSample::wind);
     addVec<3>(c, {"contact_fx", "contact_fy", "contact_fz"}, &LogSample::contact_force);
     return c;
@@ -78,9 +109,9 @@ const std::vector<Column>& columns() {
   return cols;
 }
 
-// Fixed formatting so that the same numbers always give the same bytes: NaN's sign is dropped.
+// The shortest text that reads back to the same value (std::to_chars), so the same numbers always
+// give the same bytes; NaN's sign and zero's sign are dropped.
 void appendNumber(std::string& out, double v, ColKind kind) {
-  char buf[40];
   if (std::isnan(v)) {
     out += "nan";
     return;
@@ -89,12 +120,19 @@ void appendNumber(std::string& out, double v, ColKind kind) {
     out += v > 0 ? "inf" : "-inf";
     return;
   }
-  if (kind == ColKind::Int) {
-    std::snprintf(buf, sizeof buf, "%" PRId64, static_cast<int64_t>(v));
+  char buf[40];
+  char* const end = buf + sizeof buf;
+  std::to_chars_result r{buf, std::errc()};
+  if (v == 0.0) {
+    *r.ptr++ = '0';
+  } else if (kind == ColKind::Int && std::fabs(v) < 9.0e18) {
+    r = std::to_chars(buf, end, static_cast<int64_t>(v));
+  } else if (kind == ColKind::Float && std::fabs(v) <= static_cast<double>(FLT_MAX)) {
+    r = std::to_chars(buf, end, static_cast<float>(v));
   } else {
-    std::snprintf(buf, sizeof buf, "%.9g", v == 0.0 ? 0.0 : v);  // no "-0"
+    r = std::to_chars(buf, end, v);
   }
-  out += buf;
+  out.append(buf, static_cast<size_t>(r.ptr - buf));
 }
 
 UlogField f32(const char* name, int n = 0) { return {UlogType::Float, name, n}; }
@@ -107,7 +145,7 @@ UlogField u16(const char* name) { return {UlogType::UInt16, name, 0}; }
 template <size_t N>
 void putArray(UlogRow& row, const std::array<double, N>& a) {
   for (double v : a) {
-    row.f32(static_cast<float>(v));
+    row.f32(toFloat(v));
   }
 }
 
@@ -128,13 +166,8 @@ struct FlightLog::Topics {
 };
 
 FlightLog::FlightLog() = default;
-FlightLog::~FlightLog() {
-  // Flushes a log that was not closed; only close() can report a failure.
-  std::string ignored;
-  if (open_) {
-    static_cast<void>(close(ignored));
-  }
-}
+// A log never closed was not finished: its files go (OutputFile removes them).
+FlightLog::~FlightLog() = default;
 
 std::vector<std::string> FlightLog::csvColumns() {
   std::vector<std::string> names;
@@ -146,16 +179,20 @@ std::vector<std::string> FlightLog::csvColumns() {
 
 std::string FlightLog::csvRow(const LogSample& sample) {
   std::string row;
-  row.reserve(1024);
+  appendCsvRow(sample, row);
+  return row;
+}
+
+void FlightLog::appendCsvRow(const LogSample& sample, std::string& out) {
+  const Euler e = eulerZYX(sample.q);
   bool first = true;
   for (const Column& c : columns()) {
     if (!first) {
-      row += ',';
+      out += ',';
     }
     first = false;
-    appendNumber(row, c.get(sample), c.kind);
+    appendNumber(out, c.get(sample, e), c.kind);
   }
-  return row;
 }
 
 bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
@@ -166,39 +203,46 @@ bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
   samples_ = 0;
   last_time_us_ = 0;
   has_csv_ = !options.csv_path.empty();
+  bool ok = true;
   if (has_csv_) {
-    csv_.open(options.csv_path, std::ios::binary | std::ios::trunc);
-    if (!csv_) {
-      error = "cannot create " + options.csv_path;
-      return false;
-    }
     const std::vector<std::string> names = csvColumns();
     std::string header;
     for (size_t i = 0; i < names.size(); ++i) {
       header += (i ? "," : "") + names[i];
     }
-    csv_ << header << '\n';
+    header += '\n';
+    ok = csv_.open(options.csv_path, error) && csv_.write(header, error);
   }
-
-  if (!options.ulog_path.empty() && !openUlog(options, error)) {
-    csv_.close();
-    ulog_file_.close();
-    ulog_.reset();
-    topics_.reset();
+  ok = ok && (options.ulog_path.empty() || openUlog(options, error));
+  if (!ok) {
+    abandon();
     return false;
   }
   open_ = true;
   return true;
 }
 
+bool FlightLog::drainUlog(std::string& error) {
+  std::string& bytes = ulog_->pending();
+  const bool ok = ulog_file_.write(bytes, error);
+  bytes.clear();
+  return ok;
+}
+
+void FlightLog::abandon() {
+  open_ = false;
+  csv_.abandon();
+  ulog_file_.abandon();
+  ulog_.reset();
+  topics_.reset();
+}
+
 bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
   {
-    ulog_file_.open(options.ulog_path, std::ios::binary | std::ios::trunc);
-    if (!ulog_file_) {
-      error = "cannot create " + options.ulog_path;
+    if (!ulog_file_.open(options.ulog_path, error)) {
       return false;
     }
-    ulog_ = std::make_unique<UlogWriter>(ulog_file_, options.start_time_us);
+    ulog_ = std::make_unique<UlogWriter>(options.start_time_us);
     UlogWriter& w = *ulog_;
     // Field names follow PX4's uORB messages (msg/*.msg) so PX4 tools find them; the FullAct topics
     // follow the same style.
@@ -267,19 +311,20 @@ bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
       }
     }
   }
-  return true;
+  return drainUlog(error);
 }
 
 bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
   UlogWriter& w = *ulog_;
   const Topics& t = *topics_;
   const uint64_t ts = s.time_us;
-  UlogRow r;
+  UlogRow& r = row_;
+  r.clear();
 
   r.u64(ts).u64(ts);
   putArray(r, s.position);
   putArray(r, s.velocity);
-  r.f32(static_cast<float>(eulerZYX(s.q)[2]));
+  r.f32(toFloat(eulerZYX(s.q)[2]));
   r.boolean(true).boolean(true).boolean(true).boolean(true);  // truth: always valid
   if (!w.writeData(t.local_position, r, error)) return false;
 
@@ -294,8 +339,8 @@ bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
   if (!w.writeData(t.angular_velocity, r, error)) return false;
 
   r.clear();
-  r.u64(ts).f32(static_cast<float>(s.roll_sp)).f32(static_cast<float>(s.pitch_sp));
-  r.f32(static_cast<float>(s.yaw_sp));
+  r.u64(ts).f32(toFloat(s.roll_sp)).f32(toFloat(s.pitch_sp));
+  r.f32(toFloat(s.yaw_sp));
   putArray(r, s.q_sp);
   putArray(r, s.thrust_sp_body);
   if (!w.writeData(t.attitude_setpoint, r, error)) return false;
@@ -313,7 +358,7 @@ bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
   r.clear();
   r.u64(ts).u64(ts);
   for (int i = 0; i < LogSample::kMaxMotors; ++i) {
-    r.f32(i < s.motor_count ? static_cast<float>(s.motors[static_cast<size_t>(i)])
+    r.f32(i < s.motor_count ? toFloat(s.motors[static_cast<size_t>(i)])
                             : std::numeric_limits<float>::quiet_NaN());
   }
   r.u16(0);
@@ -322,14 +367,14 @@ bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
   r.clear();
   r.u64(ts);
   putArray(r, s.pos_sp);
-  r.f32(static_cast<float>(s.pos_sp_yaw));
+  r.f32(toFloat(s.pos_sp_yaw));
   if (!w.writeData(t.position_setpoint, r, error)) return false;
 
   r.clear();
   r.u64(ts);
   putArray(r, s.f_des);
-  r.f32(static_cast<float>(s.tilt)).f32(static_cast<float>(s.tilt_dir));
-  r.f32(static_cast<float>(s.tilt_sp)).f32(static_cast<float>(s.lat_thrust));
+  r.f32(toFloat(s.tilt)).f32(toFloat(s.tilt_dir));
+  r.f32(toFloat(s.tilt_sp)).f32(toFloat(s.lat_thrust));
   r.i32(s.waypoint_index);
   r.u8(static_cast<uint8_t>(s.att_strategy)).u8(static_cast<uint8_t>(s.thr_strategy));
   r.boolean(s.lat_bounded).boolean(s.saturated);
@@ -357,9 +402,14 @@ bool FlightLog::write(const LogSample& sample, std::string& error) {
     return false;
   }
   if (has_csv_) {
-    csv_ << csvRow(sample) << '\n';
+    line_.clear();
+    appendCsvRow(sample, line_);
+    line_ += '\n';
+    if (!csv_.write(line_, error)) {
+      return false;
+    }
   }
-  if (ulog_ && !writeUlog(sample, error)) {
+  if (ulog_ && !(writeUlog(sample, error) && drainUlog(error))) {
     return false;
   }
   last_time_us_ = sample.time_us;
@@ -375,8 +425,9 @@ bool FlightLog::parameterChanged(const LogParam& p, std::string& error) {
   if (!ulog_) {
     return true;
   }
-  return p.is_int ? ulog_->addParameter(p.name, static_cast<int32_t>(p.value), error)
-                  : ulog_->addParameter(p.name, static_cast<float>(p.value), error);
+  const bool ok = p.is_int ? ulog_->addParameter(p.name, static_cast<int32_t>(p.value), error)
+                           : ulog_->addParameter(p.name, toFloat(p.value), error);
+  return ok && drainUlog(error);
 }
 
 bool FlightLog::message(UlogLevel level, uint64_t time_us, const std::string& text,
@@ -385,7 +436,7 @@ bool FlightLog::message(UlogLevel level, uint64_t time_us, const std::string& te
     error = "flight log not open";
     return false;
   }
-  return !ulog_ || ulog_->writeLoggedString(level, time_us, text, error);
+  return !ulog_ || (ulog_->writeLoggedString(level, time_us, text, error) && drainUlog(error));
 }
 
 bool FlightLog::close(std::string& error) {
@@ -393,23 +444,13 @@ bool FlightLog::close(std::string& error) {
     error = "flight log not open";
     return false;
   }
-  open_ = false;
-  bool ok = true;
-  if (has_csv_) {
-    csv_.flush();
-    ok = ok && csv_.good();
-    csv_.close();
+  const bool csv_done = !has_csv_ || csv_.commit(error);
+  const bool ok = csv_done && (!ulog_ || ulog_file_.commit(error));
+  if (!ok && has_csv_ && csv_done) {
+    // One file without the other is not a log of the run: remove the one renamed already.
+    std::remove(csv_.path().c_str());
   }
-  if (ulog_) {
-    ulog_file_.flush();
-    ok = ok && ulog_file_.good();
-    ulog_file_.close();
-    ulog_.reset();
-    topics_.reset();
-  }
-  if (!ok) {
-    error = "flight log: write failed (disk full?)";
-  }
+  abandon();
   return ok;
 }
 

@@ -1,16 +1,21 @@
 // Flight log of one SITL run: one LogSample per log tick goes to a CSV time series and to a ULog
 // file with PX4 topic names (docs/logs.md lists columns, topics and fields).
 //
-// Both outputs are byte-deterministic: fixed column order, numbers printed with "%.9g", NaN always
-// as "nan"; the ULog holds only what the samples and options carry.
+// Both outputs are byte-deterministic: fixed column order, each number as the shortest text that
+// reads back to the same value (std::to_chars; the controller's values as the floats they are),
+// NaN always as "nan"; the ULog holds only what the samples and options carry.
+//
+// Both files are written under temporary names ("<path>.part") through checked, buffered writes
+// (board::OutputFile): a write error is reported by the call that meets it, close() renames them
+// to their names, and a log abandoned (or destroyed) before close() leaves no file behind.
 #pragma once
 
-#include <fstream>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "host_io.hpp"
 #include "log/LogSample.hpp"
 #include "log/UlogWriter.hpp"
 
@@ -49,8 +54,10 @@ class FlightLog {
   // A logged string ("waypoint 1 reached", "FA_ATT_MODE -> 2") at simulated time `time_us`.
   [[nodiscard]] bool message(UlogLevel level, uint64_t time_us, const std::string& text,
                              std::string& error);
-  // Flushes and closes; reports a write failure of either file.
+  // Flushes, closes and renames both files; on a failure of either, neither is left.
   [[nodiscard]] bool close(std::string& error);
+  // Removes both files (a run that failed or was abandoned).
+  void abandon();
 
   bool isOpen() const { return open_; }
   size_t sampleCount() const { return samples_; }
@@ -59,16 +66,21 @@ class FlightLog {
   static std::vector<std::string> csvColumns();
   // The CSV row of a sample, without the line end (exposed for tests and the runner's own use).
   static std::string csvRow(const LogSample& sample);
+  // The same, appended to `out`.
+  static void appendCsvRow(const LogSample& sample, std::string& out);
 
  private:
   struct Topics;
   bool openUlog(const FlightLogOptions& options, std::string& error);
   bool writeUlog(const LogSample& s, std::string& error);
+  bool drainUlog(std::string& error);
 
-  std::ofstream csv_;
-  std::ofstream ulog_file_;
+  board::OutputFile csv_;
+  board::OutputFile ulog_file_;
   std::unique_ptr<UlogWriter> ulog_;
   std::unique_ptr<Topics> topics_;
+  UlogRow row_;       // reused for every topic and sample
+  std::string line_;  // reused for every CSV row
   bool open_{false};
   bool has_csv_{false};
   size_t samples_{0};

@@ -1,7 +1,9 @@
 #include "log/Summary.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+
+#include "host_io.hpp"
 
 namespace fullact::sitl {
 
@@ -43,7 +45,25 @@ bool sampleFinite(const LogSample& s) {
   return ok && !std::isinf(s.pos_sp_yaw);
 }
 
+const char* toString(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::Flown: return "flown";
+    case RunOutcome::Crashed: return "crashed";
+    case RunOutcome::Diverged: return "diverged";
+    case RunOutcome::Interrupted: return "interrupted";
+  }
+  return "?";
+}
+
 void Summary::setWaypointCount(size_t n) { reached_.assign(n, std::nullopt); }
+
+void Summary::setOutcome(RunOutcome outcome, double t_s, const std::string& reason) {
+  if (outcome_ == RunOutcome::Flown) {
+    outcome_ = outcome;
+    outcome_s_ = t_s;
+    outcome_reason_ = reason;
+  }
+}
 
 bool Summary::waypointReached(size_t index, double t_s) {
   if (index >= reached_.size()) {
@@ -69,6 +89,12 @@ void Summary::add(const LogSample& s) {
     takeoff_s_ = sim_time_s_;
   }
   ++flying_;
+  if (std::find(att_flown_.begin(), att_flown_.end(), s.att_strategy) == att_flown_.end()) {
+    att_flown_.push_back(s.att_strategy);
+  }
+  if (std::find(thr_flown_.begin(), thr_flown_.end(), s.thr_strategy) == thr_flown_.end()) {
+    thr_flown_.push_back(s.thr_strategy);
+  }
   const std::array<double, 3> e = eulerZYX(s.q);
   // fmax ignores a NaN argument: a non-finite sample is reported by any_nonfinite instead.
   max_tilt_deg_ = std::fmax(max_tilt_deg_, tiltAngle(s.q) * kRadToDeg);
@@ -125,6 +151,21 @@ nlohmann::ordered_json Summary::toJson(const nlohmann::ordered_json& extra) cons
   j["takeoff_s"] = takeoff_s_ ? num(*takeoff_s_) : J(nullptr);
   j["samples"] = samples_;
   j["flying_samples"] = flying_;
+  j["outcome"] = toString(outcome_);
+  j["outcome_s"] = outcome_s_ ? num(*outcome_s_) : J(nullptr);
+  j["outcome_reason"] = outcome_reason_;
+  j["att_modes_flown"] = att_flown_;
+  j["thr_modes_flown"] = thr_flown_;
+  J changes = J::array();
+  for (const ParameterChangeRecord& c : changes_) {
+    changes.push_back({{"time_s", num(c.time_s)},
+                       {"name", c.name},
+                       {"requested", num(c.requested)},
+                       {"in_force", num(c.in_force)},
+                       {"result", c.result},
+                       {"reason", c.reason}});
+  }
+  j["parameter_changes"] = changes;
   if (extra.is_object()) {
     for (const auto& kv : extra.items()) {
       j[kv.key()] = kv.value();
@@ -135,24 +176,12 @@ nlohmann::ordered_json Summary::toJson(const nlohmann::ordered_json& extra) cons
 
 bool Summary::writeFile(const std::string& path, std::string& error,
                         const nlohmann::ordered_json& extra) const {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) {
-    error = "cannot create " + path;
-    return false;
-  }
-  // nlohmann::json refuses strings that are not UTF-8 (a scenario name, say) by throwing.
-  try {
-    f << toJson(extra).dump(2) << '\n';
-  } catch (const nlohmann::json::exception& e) {
-    error = path + ": " + e.what();
-    return false;
-  }
-  f.flush();
-  if (!f.good()) {
-    error = "write failed: " + path;
-    return false;
-  }
-  return true;
+  // Bytes that are not UTF-8 (in a name given by the caller) are written as U+FFFD instead of
+  // making nlohmann::json throw.
+  const std::string text =
+      toJson(extra).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+  board::OutputFile f;
+  return f.open(path, error) && f.write(text, error) && f.commit(error);
 }
 
 }  // namespace fullact::sitl

@@ -5,6 +5,7 @@
 // end). any_nonfinite, final_pos and sim_time_s cover every sample.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -13,6 +14,23 @@
 #include "log/LogSample.hpp"
 
 namespace fullact::sitl {
+
+// How a run ended: flown to the end of its duration, or stopped early by a crash (an impact the
+// vehicle does not survive), a divergence (the simulated state stopped being finite) or a request
+// to stop (a signal).
+enum class RunOutcome : uint8_t { Flown, Crashed, Diverged, Interrupted };
+const char* toString(RunOutcome outcome);  // "flown", "crashed", "diverged", "interrupted"
+
+// A parameter change the scenario asked for, and what became of it: "applied", "refused" (the
+// controller would refuse the set: not made) or "deferred" (geometry, applied at the next disarm).
+struct ParameterChangeRecord {
+  double time_s{0};
+  std::string name;
+  double requested{0};
+  double in_force{0};  // the value the controller uses after the change
+  std::string result;
+  std::string reason;  // why refused or deferred, "" when applied
+};
 
 class Summary {
  public:
@@ -24,6 +42,9 @@ class Summary {
   [[nodiscard]] bool waypointReached(size_t index, double t_s);
   void add(const LogSample& s);
   void setWallTime(double wall_time_s) { wall_time_s_ = wall_time_s; }
+  // The run ended early at simulated time `t_s`, for `reason` (the first call counts).
+  void setOutcome(RunOutcome outcome, double t_s, const std::string& reason);
+  void addParameterChange(const ParameterChangeRecord& record) { changes_.push_back(record); }
 
   // Keys in a fixed order; NaN values (nothing flown) appear as null. `extra` keys are appended
   // after the standard ones (e.g. scenario name, seed, strategy).
@@ -45,6 +66,14 @@ class Summary {
   const std::vector<std::optional<double>>& waypointReachedS() const { return reached_; }
   size_t flyingSamples() const { return flying_; }
   std::optional<double> takeoffS() const { return takeoff_s_; }
+  RunOutcome outcome() const { return outcome_; }
+  std::optional<double> outcomeS() const { return outcome_s_; }
+  const std::string& outcomeReason() const { return outcome_reason_; }
+  const std::vector<ParameterChangeRecord>& parameterChanges() const { return changes_; }
+  // The attitude and thrust strategies of the flying samples, in the order they were first used
+  // (an underactuated airframe flies full-tilt whatever FA_ATT_MODE says).
+  const std::vector<int>& attitudeStrategiesFlown() const { return att_flown_; }
+  const std::vector<int>& thrustStrategiesFlown() const { return thr_flown_; }
 
  private:
   std::vector<std::optional<double>> reached_;
@@ -62,6 +91,12 @@ class Summary {
   double wall_time_s_{0};
   std::array<double, 3> final_pos_{LogSample::kNaN, LogSample::kNaN, LogSample::kNaN};
   std::optional<double> takeoff_s_;
+  RunOutcome outcome_{RunOutcome::Flown};
+  std::optional<double> outcome_s_;
+  std::string outcome_reason_;
+  std::vector<ParameterChangeRecord> changes_;
+  std::vector<int> att_flown_;
+  std::vector<int> thr_flown_;
 };
 
 // True when every number in the sample is finite, except the fields where NaN has a meaning

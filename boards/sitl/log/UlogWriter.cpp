@@ -144,16 +144,16 @@ void UlogRow::clear() {
 
 // ---- UlogWriter -------------------------------------------------------------------------------
 
-UlogWriter::UlogWriter(std::ostream& out, uint64_t start_timestamp_us) : out_(out) {
+UlogWriter::UlogWriter(uint64_t start_timestamp_us) {
   if (!hostLittleEndian()) {
     // ULog is little endian and this writer copies host bytes; refuse to write a wrong file.
-    out_.setstate(std::ios::failbit);
+    good_ = false;
     return;
   }
   std::vector<uint8_t> head(kMagic, kMagic + 7);
   head.push_back(kVersion);
   appendLE<uint64_t>(head, start_timestamp_us);
-  out_.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  out_.append(reinterpret_cast<const char*>(head.data()), head.size());
 
   // Flag bits: no compatible or incompatible flags, no appended data. Must directly follow the
   // header so that readers know whether they can parse the file.
@@ -161,13 +161,17 @@ UlogWriter::UlogWriter(std::ostream& out, uint64_t start_timestamp_us) : out_(ou
   writeMessage('B', flags);
 }
 
+void UlogWriter::writeHeader(size_t payload_size, char type) {
+  const auto size = static_cast<uint16_t>(payload_size);
+  char head[3];
+  std::memcpy(head, &size, 2);
+  head[2] = type;
+  out_.append(head, 3);
+}
+
 void UlogWriter::writeMessage(char type, const std::vector<uint8_t>& payload) {
-  std::vector<uint8_t> msg;
-  msg.reserve(payload.size() + 3);
-  appendLE<uint16_t>(msg, static_cast<uint16_t>(payload.size()));
-  msg.push_back(static_cast<uint8_t>(type));
-  msg.insert(msg.end(), payload.begin(), payload.end());
-  out_.write(reinterpret_cast<const char*>(msg.data()), static_cast<std::streamsize>(msg.size()));
+  writeHeader(payload.size(), type);
+  out_.append(reinterpret_cast<const char*>(payload.data()), payload.size());
 }
 
 const UlogWriter::Format* UlogWriter::findFormat(const std::string& name) const {
@@ -186,6 +190,10 @@ size_t UlogWriter::formatSize(const std::string& name) const {
 
 bool UlogWriter::addFormat(const std::string& name, const std::vector<UlogField>& fields,
                            std::string& error) {
+  if (!good_) {
+    error = "ulog: this host is not little endian";
+    return false;
+  }
   if (data_section_) {
     error = "ulog: format '" + name + "' defined after the data section started";
     return false;
@@ -244,6 +252,10 @@ bool UlogWriter::addFormat(const std::string& name, const std::vector<UlogField>
 
 bool UlogWriter::writeKeyValue(char type, const std::string& key, const void* value, size_t size,
                                std::string& error) {
+  if (!good_) {
+    error = "ulog: this host is not little endian";
+    return false;
+  }
   if (key.size() > 255) {
     error = "ulog: key too long: " + key;
     return false;
@@ -316,6 +328,10 @@ bool UlogWriter::addParameter(const std::string& name, int32_t value, std::strin
 
 int UlogWriter::addSubscription(const std::string& format_name, uint8_t multi_id,
                                 std::string& error) {
+  if (!good_) {
+    error = "ulog: this host is not little endian";
+    return -1;
+  }
   const Format* f = findFormat(format_name);
   if (!f) {
     error = "ulog: subscription to undefined format '" + format_name + "'";
@@ -337,6 +353,10 @@ int UlogWriter::addSubscription(const std::string& format_name, uint8_t multi_id
 }
 
 bool UlogWriter::writeData(int msg_id, const UlogRow& row, std::string& error) {
+  if (!good_) {
+    error = "ulog: this host is not little endian";
+    return false;
+  }
   if (msg_id < 0 || static_cast<size_t>(msg_id) >= subscriptions_.size()) {
     error = "ulog: data for unknown msg_id " + std::to_string(msg_id);
     return false;
@@ -348,16 +368,22 @@ bool UlogWriter::writeData(int msg_id, const UlogRow& row, std::string& error) {
             " expected, or a type differs)";
     return false;
   }
-  std::vector<uint8_t> payload;
-  payload.reserve(2 + row.bytes().size());
-  appendLE<uint16_t>(payload, static_cast<uint16_t>(msg_id));
-  payload.insert(payload.end(), row.bytes().begin(), row.bytes().end());
-  writeMessage('D', payload);
+  // Straight into the buffer: this is the one message written per topic and sample.
+  writeHeader(2 + row.bytes().size(), 'D');
+  const auto id = static_cast<uint16_t>(msg_id);
+  char id_bytes[2];
+  std::memcpy(id_bytes, &id, 2);
+  out_.append(id_bytes, 2);
+  out_.append(reinterpret_cast<const char*>(row.bytes().data()), row.bytes().size());
   return true;
 }
 
 bool UlogWriter::writeLoggedString(UlogLevel level, uint64_t timestamp_us, const std::string& text,
                                    std::string& error) {
+  if (!good_) {
+    error = "ulog: this host is not little endian";
+    return false;
+  }
   if (9 + text.size() > kMaxPayload) {
     error = "ulog: logged string too long";
     return false;

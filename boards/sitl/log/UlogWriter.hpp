@@ -12,11 +12,11 @@
 // decode.
 //
 // Deterministic: nothing but what the caller passes ends up in the file (no wall clock, no host
-// name).
+// name). The writer only encodes: it appends the file's bytes to a buffer, and its owner moves them
+// to the file (pending(), then clear it), so write errors are the file's to report.
 #pragma once
 
 #include <cstdint>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -79,9 +79,8 @@ enum class UlogLevel : uint8_t { Emerg = 0, Alert, Crit, Err, Warning, Notice, I
 
 class UlogWriter {
  public:
-  // `out` must stay valid until the writer is destroyed; it should be opened in binary mode.
-  // Writes the file header and the flag bits message at once.
-  UlogWriter(std::ostream& out, uint64_t start_timestamp_us);
+  // Starts the file with its header and the flag bits message.
+  explicit UlogWriter(uint64_t start_timestamp_us);
 
   UlogWriter(const UlogWriter&) = delete;
   UlogWriter& operator=(const UlogWriter&) = delete;
@@ -114,8 +113,11 @@ class UlogWriter {
                                        const std::string& text, std::string& error);
 
   bool inDataSection() const { return data_section_; }
-  // False once the stream reported an error.
-  bool good() const { return out_.good(); }
+  // False on a big-endian host, where this writer would write a wrong file (it refuses every call).
+  bool good() const { return good_; }
+  // The bytes encoded since the owner last cleared this buffer.
+  std::string& pending() { return out_; }
+  const std::string& pending() const { return out_; }
   // Size in bytes of a format's packed row (0 when unknown).
   size_t formatSize(const std::string& name) const;
 
@@ -131,11 +133,13 @@ class UlogWriter {
   };
 
   void writeMessage(char type, const std::vector<uint8_t>& payload);
+  void writeHeader(size_t payload_size, char type);
   bool writeKeyValue(char type, const std::string& key, const void* value, size_t size,
                      std::string& error);
   const Format* findFormat(const std::string& name) const;
 
-  std::ostream& out_;
+  std::string out_;
+  bool good_{true};
   std::vector<Format> formats_;
   std::vector<Subscription> subscriptions_;
   bool data_section_{false};

@@ -91,9 +91,13 @@ bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& en
     why = "ground height must be finite";
     return false;
   }
-  const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
-  const double inv_meff =
-      1.0 / vehicle.mass + vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+  if (!(env.ground.crash_speed > 0.0) || !(env.ground.crash_tilt > 0.0) ||
+      !(env.ground.crash_clearance >= 0.0) || !finite(env.ground.crash_clearance)) {
+    why = "ground crash limits must be positive (speed, tilt) and finite (clearance)";
+    return false;
+  }
+  const double k_max = maxWallStiffness(vehicle, dt);
+  const double c_max = maxWallDamping(vehicle, dt);
   for (size_t i = 0; i < env.walls.size(); ++i) {
     const Wall& w = env.walls[i];
     const std::string name = "wall " + std::to_string(i) + ": ";
@@ -107,7 +111,7 @@ bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& en
       why = name + "stiffness, damping and friction must be >= 0";
       return false;
     }
-    if (std::sqrt(w.stiffness * inv_meff) * dt > 1.0 || w.damping * inv_meff * dt > 1.0) {
+    if (w.stiffness > k_max || w.damping > c_max) {
       why = name + "too stiff or too damped for the time step (reduce k, c or dt)";
       return false;
     }
@@ -139,6 +143,26 @@ bool Simulator::checkSetup(const VehicleDesc& vehicle, const EnvironmentDesc& en
   return true;
 }
 
+namespace {
+
+// The largest 1 / effective mass at the contact point: the wall's spring and damper act on it.
+double inverseContactMass(const VehicleDesc& vehicle) {
+  const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle.inertia, Eigen::EigenvaluesOnly);
+  return 1.0 / vehicle.mass + vehicle.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+}
+
+}  // namespace
+
+// Explicit integration of a spring-damper contact stays stable for sqrt(k / m) dt <= 1 and
+// c dt / m <= 1.
+double Simulator::maxWallStiffness(const VehicleDesc& vehicle, double dt) {
+  return 1.0 / (inverseContactMass(vehicle) * dt * dt);
+}
+
+double Simulator::maxWallDamping(const VehicleDesc& vehicle, double dt) {
+  return 1.0 / (inverseContactMass(vehicle) * dt);
+}
+
 Simulator::Simulator() : Simulator(VehicleDesc{}, EnvironmentDesc{}, 1.0e-3) {}
 
 bool Simulator::init(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt,
@@ -167,8 +191,7 @@ Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environm
   }
   inertia_inv_ = vehicle_.inertia.inverse();
   inv_mass_ = 1.0 / vehicle_.mass;
-  const Eigen::SelfAdjointEigenSolver<Mat3d> eig(vehicle_.inertia, Eigen::EigenvaluesOnly);
-  inv_meff_max_ = inv_mass_ + vehicle_.contact_point.squaredNorm() / eig.eigenvalues().minCoeff();
+  inv_meff_max_ = inverseContactMass(vehicle_);
   State s;
   if (env_.ground.enabled) {
     s.position.z() = env_.ground.height;
@@ -216,15 +239,17 @@ void Simulator::updateFailures(double t) {
   }
 }
 
-void Simulator::externalWrench(double t, Vec3d* force, Vec3d* torque) const {
-  *force = user_force_;
-  *torque = user_torque_;
+Simulator::ExternalWrench Simulator::externalWrench(double t) const {
+  ExternalWrench e;
+  e.force_ned = user_force_;
+  e.torque_body = user_torque_;
   for (const WrenchInjection& w : env_.wrenches) {
     if (t >= w.start && t < w.end) {
-      *force += w.force;
-      *torque += w.torque;
+      (w.force_axes == Axes::Body ? e.force_body : e.force_ned) += w.force;
+      (w.torque_axes == Axes::Body ? e.torque_body : e.torque_ned) += w.torque;
     }
   }
+  return e;
 }
 
 Simulator::BodyWrench Simulator::rotorWrench(const std::array<double, kMaxRotors>& w) const {
@@ -283,7 +308,7 @@ void Simulator::wallContact(const State& s, const Mat3d& rot, Vec3d* force, Vec3
 }
 
 Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind,
-                                       const Vec3d& ext_f, const Vec3d& ext_t, Forces* forces,
+                                       const ExternalWrench& ext, Forces* forces,
                                        ContactInfo* contact) const {
   // RK4 stages carry a slightly non-unit quaternion; the rotation uses its normalised value.
   const Mat3d rot = s.attitude.normalized().toRotationMatrix();
@@ -292,6 +317,8 @@ Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors,
   Vec3d contact_f;
   Vec3d contact_t;
   wallContact(s, rot, &contact_f, &contact_t, contact);
+  const Vec3d ext_f = ext.force_ned + rot * ext.force_body;
+  const Vec3d ext_t = ext.torque_body + rot.transpose() * ext.torque_ned;
   const Vec3d force = rot * rotors.force + drag_f + contact_f + ext_f;
   const Vec3d torque = rotors.torque + drag_t + contact_t + ext_t;
   Deriv d;
@@ -326,10 +353,7 @@ Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors,
 Forces Simulator::evaluate(ContactInfo* contact) const {
   Forces f;
   ContactInfo c;
-  Vec3d ext_f;
-  Vec3d ext_t;
-  externalWrench(time(), &ext_f, &ext_t);
-  derivative(state_, rotorWrench(w_), wind_.velocity(time()), ext_f, ext_t, &f, &c);
+  derivative(state_, rotorWrench(w_), wind_.velocity(time()), externalWrench(time()), &f, &c);
   if (landed_ && f.acceleration.z() >= 0.0) {
     // Held by the ground: its reaction cancels everything else.
     f.ground_force = -vehicle_.mass * f.acceleration;
@@ -379,11 +403,9 @@ void Simulator::step(const Commands& u) {
   const Vec3d wind0 = wind_.velocity(t);
   const Vec3d wind_half = wind_.velocity(t + 0.5 * h);
   const Vec3d wind1 = wind_.velocity(t + h);
-  Vec3d ext_f;
-  Vec3d ext_t;
-  externalWrench(t, &ext_f, &ext_t);
+  const ExternalWrench ext = externalWrench(t);
 
-  const Deriv k1 = derivative(state_, r0, wind0, ext_f, ext_t, &forces_, &contact_);
+  const Deriv k1 = derivative(state_, r0, wind0, ext, &forces_, &contact_);
   bool airborne = true;
   if (landed_) {
     if (k1.dv.z() < 0.0) {
@@ -398,11 +420,11 @@ void Simulator::step(const Commands& u) {
   }
   if (airborne) {
     const State s2 = addScaled(state_, 0.5 * h, k1.dp, k1.dv, k1.dq, k1.dw);
-    const Deriv k2 = derivative(s2, r_half, wind_half, ext_f, ext_t, nullptr, nullptr);
+    const Deriv k2 = derivative(s2, r_half, wind_half, ext, nullptr, nullptr);
     const State s3 = addScaled(state_, 0.5 * h, k2.dp, k2.dv, k2.dq, k2.dw);
-    const Deriv k3 = derivative(s3, r_half, wind_half, ext_f, ext_t, nullptr, nullptr);
+    const Deriv k3 = derivative(s3, r_half, wind_half, ext, nullptr, nullptr);
     const State s4 = addScaled(state_, h, k3.dp, k3.dv, k3.dq, k3.dw);
-    const Deriv k4 = derivative(s4, r1, wind1, ext_f, ext_t, nullptr, nullptr);
+    const Deriv k4 = derivative(s4, r1, wind1, ext, nullptr, nullptr);
     state_ = addScaled(state_, h / 6.0, k1.dp + 2.0 * (k2.dp + k3.dp) + k4.dp,
                        k1.dv + 2.0 * (k2.dv + k3.dv) + k4.dv, k1.dq + 2.0 * (k2.dq + k3.dq) + k4.dq,
                        k1.dw + 2.0 * (k2.dw + k3.dw) + k4.dw);
@@ -411,8 +433,29 @@ void Simulator::step(const Commands& u) {
   w_ = w_full;
   ++steps_;
   wind_.step();
-  if (airborne && onGround(state_)) {
-    land();
+  if (airborne) {
+    checkImpact();
+    if (onGround(state_)) {
+      land();
+    }
+  }
+}
+
+void Simulator::checkImpact() {
+  const Ground& g = env_.ground;
+  if (!g.enabled || impact_.crashed) {
+    return;
+  }
+  const double height = g.height - state_.position.z();
+  if (height > g.crash_clearance) {
+    return;
+  }
+  const Quatd& q = state_.attitude;
+  const double down = 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y());  // R(2, 2)
+  const double tilt = std::acos(std::clamp(down, -1.0, 1.0));
+  const double vz = state_.velocity.z();
+  if ((onGround(state_) && vz > g.crash_speed) || tilt > g.crash_tilt) {
+    impact_ = {true, time(), vz, tilt, height};
   }
 }
 

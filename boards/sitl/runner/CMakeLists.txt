@@ -6,6 +6,7 @@ add_library(fullact_sitl_runner STATIC
   Sequencer.cpp
   SampleBuilder.cpp
   RunWriter.cpp
+  StopSignal.cpp
   SitlRunner.cpp)
 target_include_directories(fullact_sitl_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fullact_sitl_runner PUBLIC fullact::fullact fullact_sim fullact_sitl_log

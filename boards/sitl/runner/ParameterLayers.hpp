@@ -4,6 +4,7 @@
 // flight would refuse is refused when the file or the option is read.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,13 +17,24 @@ namespace fullact::sitl {
 // --set NAME=VALUE pairs in command-line order.
 using ParameterOverrides = std::vector<std::pair<std::string, double>>;
 
+// Whether `name` is in FullAct's parameter table and, when `in_flight`, may change during a flight
+// (not SIH_*: the plant is built once); false with the reason.
+[[nodiscard]] bool checkParameterName(const std::string& name, bool in_flight, std::string& why);
+
 // Whether `name` is in FullAct's parameter table and the table accepts `value` for it (range,
 // whole number for INT32); false with the reason.
 [[nodiscard]] bool checkParameter(const std::string& name, double value, std::string& why);
 
+// Parses a seed as --seed gives it: decimal digits only, within the scenario key's range
+// [0, 2^53]; false with the reason.
+[[nodiscard]] bool parseSeed(const std::string& text, uint64_t& out, std::string& why);
+
 // Sets one parameter by name; false with "NAME: reason", the store unchanged.
 [[nodiscard]] bool setParameter(ParameterStore& store, const std::string& name, double value,
                                 std::string& why);
+
+// A parameter value as messages write it: the shortest text of the float the store holds.
+std::string paramValueText(double value);
 
 // Parses "NAME=VALUE" as given to --set; false with `why` when malformed, NAME is unknown or the
 // value is refused.

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "fullact_sim/FromParameters.hpp"
 
@@ -13,7 +14,7 @@ sim::Vec3d toVec(const ScenarioVec3& a) { return sim::Vec3d(a[0], a[1], a[2]); }
 
 }  // namespace
 
-bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env, std::string& why) {
+sim::EnvironmentDesc environmentOf(const Scenario& sc, uint64_t seed) {
   sim::EnvironmentDesc e;
   e.seed = seed;
   e.wind.steady = toVec(sc.wind.steady_mps);
@@ -36,12 +37,9 @@ bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env,
     e.walls.push_back(wall);
   }
   for (const auto& f : sc.external_forces) {
-    if (f.body_frame && toVec(f.force_n).norm() > 0.0) {
-      why = "external_forces: a body-frame force is not supported by the model (give it in NED)";
-      return false;
-    }
+    const sim::Axes axes = f.body_frame ? sim::Axes::Body : sim::Axes::Ned;
     e.wrenches.push_back(
-        {f.start_s, f.start_s + f.duration_s, toVec(f.force_n), toVec(f.torque_nm)});
+        {f.start_s, f.start_s + f.duration_s, toVec(f.force_n), toVec(f.torque_nm), axes, axes});
   }
   for (const auto& f : sc.failures) {
     e.failures.push_back({f.rotor, f.time_s, f.efficiency});
@@ -50,7 +48,45 @@ bool environmentOf(const Scenario& sc, uint64_t seed, sim::EnvironmentDesc& env,
   e.noise.velocity = sc.sensor_noise.velocity_mps;
   e.noise.attitude = degToRad(sc.sensor_noise.attitude_deg);
   e.noise.rate = degToRad(sc.sensor_noise.gyro_dps);
-  env = e;
+  return e;
+}
+
+bool checkEnvironment(const Scenario& sc, const sim::VehicleDesc& vehicle, std::string& why) {
+  const double k_max = sim::Simulator::maxWallStiffness(vehicle, SitlVehicle::kDt);
+  const double c_max = sim::Simulator::maxWallDamping(vehicle, SitlVehicle::kDt);
+  auto at = [&sc](int line, const std::string& key) {
+    return sc.path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + key + ": ";
+  };
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
+  for (size_t i = 0; i < sc.walls.size(); ++i) {
+    const ScenarioWall& w = sc.walls[i];
+    const std::string key = "walls[" + std::to_string(i) + "].";
+    if (w.stiffness_npm > k_max) {
+      why = at(w.line, key + "stiffness_npm") + text(w.stiffness_npm) +
+            " N/m is too stiff for this vehicle at the 1 ms step (at most " + text(k_max) + " N/m)";
+      return false;
+    }
+    if (w.damping_nspm > c_max) {
+      why = at(w.line, key + "damping_nspm") + text(w.damping_nspm) +
+            " N s/m is too damped for this vehicle at the 1 ms step (at most " + text(c_max) +
+            " N s/m)";
+      return false;
+    }
+  }
+  const int rotors = static_cast<int>(vehicle.rotors.size());
+  for (size_t i = 0; i < sc.failures.size(); ++i) {
+    const ScenarioRotorFailure& f = sc.failures[i];
+    if (f.rotor >= rotors) {
+      why = at(f.line, "failures[" + std::to_string(i) + "].rotor") + "rotor " +
+            std::to_string(f.rotor) + ", but the airframe has " + std::to_string(rotors) +
+            " rotors (0 to " + std::to_string(rotors - 1) + ")";
+      return false;
+    }
+  }
   return true;
 }
 
@@ -75,8 +111,8 @@ bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant, cons
     return false;
   }
   seed_ = opt.seed.value_or(sc.seed);
-  sim::EnvironmentDesc env;
-  if (!environmentOf(sc, seed_, env, why)) {
+  const sim::EnvironmentDesc env = environmentOf(sc, seed_);
+  if (!checkEnvironment(sc, vehicle, why)) {
     return false;
   }
   if (!sim_.init(vehicle, env, kDt, refused)) {
@@ -120,6 +156,22 @@ bool SitlVehicle::launch(bool in_air, std::string& why) {
     return false;
   }
   return true;
+}
+
+PlantEvent SitlVehicle::advance() {
+  last_finite_ = sim_.state();
+  sim_.step(u_);
+  const sim::State& s = sim_.state();
+  if (!(s.position.allFinite() && s.velocity.allFinite() && s.attitude.coeffs().allFinite() &&
+        s.rates.allFinite()) ||
+      s.rates.cwiseAbs().maxCoeff() > kMaxBodyRate) {
+    return PlantEvent::Diverged;
+  }
+  if (sim_.impact().crashed && !crash_reported_) {
+    crash_reported_ = true;
+    return PlantEvent::Crashed;
+  }
+  return PlantEvent::None;
 }
 
 uint64_t SitlVehicle::timeUs() const {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ParameterLayers.hpp"
 #include "fullact/flight_controller/FlightController.hpp"
@@ -28,16 +29,28 @@ struct SetupOptions {
 };
 
 // The model's environment for a scenario (wind, walls, injected wrenches, rotor failures, sensor
-// noise) with `seed`; false with `why` for what the model cannot represent.
-[[nodiscard]] bool environmentOf(const Scenario& scenario, uint64_t seed, sim::EnvironmentDesc& env,
-                                 std::string& why);
+// noise) with `seed`.
+sim::EnvironmentDesc environmentOf(const Scenario& scenario, uint64_t seed);
+
+// What the scenario asks of the vehicle it flies: walls stable at the step for its mass and
+// inertia, failing rotors it has. false with `why` naming the file, line and key.
+[[nodiscard]] bool checkEnvironment(const Scenario& scenario, const sim::VehicleDesc& vehicle,
+                                    std::string& why);
 
 // The controller's state estimate from a simulator state (float, as the firmware gets it).
 VehicleState estimateOf(const sim::State& state);
 
+// What a plant step found that ends the flight: nothing, a crash (an impact beyond the ground's
+// crash limits, simulator().impact()) or a divergence (the state stopped being finite).
+enum class PlantEvent : uint8_t { None, Crashed, Diverged };
+
 class SitlVehicle {
  public:
-  static constexpr double kDt = 1.0e-3;  // s, lockstep period: the rate loop's 1 kHz
+  static constexpr double kDt = 1.0 / kScenarioStepHz;  // s, lockstep period: the rate loop's 1 kHz
+  // Body rates beyond a radian per step are more than the step integrates faithfully (and no
+  // multirotor spins at 160 turns per second): the flight has diverged even while its numbers are
+  // still finite.
+  static constexpr double kMaxBodyRate = 1.0 / kDt;  // rad/s
 
   SitlVehicle() = default;
   SitlVehicle(const SitlVehicle&) = delete;  // the controller holds a reference to the store
@@ -56,8 +69,15 @@ class SitlVehicle {
   // One controller update at the plant's time on the measured (noisy) state; the rotor commands
   // are kept for advance().
   const FlightControllerOutput& control();
-  // One plant step with the commands of the last control().
-  void advance() { sim_.step(u_); }
+  // One plant step with the commands of the last control(). A crash is reported once, at the step
+  // of the impact; a divergence at the first step whose state is not finite or spins faster than
+  // kMaxBodyRate.
+  PlantEvent advance();
+  // The state before the last step: after a divergence, the last one the integration represented.
+  const sim::State& previousState() const { return last_finite_; }
+  // Geometry changes (CA_ROTOR*) made while armed, which the controller applies at the next
+  // disarm; the front end reports them applied when kFcGeometryPending clears.
+  std::vector<std::string>& deferredChanges() { return deferred_; }
 
   double time() const { return sim_.time(); }
   uint64_t timeUs() const;
@@ -76,6 +96,9 @@ class SitlVehicle {
   sim::Commands u_{};
   std::string airframe_;
   uint64_t seed_{0};
+  sim::State last_finite_;
+  bool crash_reported_{false};
+  std::vector<std::string> deferred_;
 };
 
 }  // namespace fullact::sitl

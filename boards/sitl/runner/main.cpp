@@ -1,13 +1,16 @@
 // fullact_sitl: flies a scenario against the rigid-body model, lockstep, and writes flight.csv,
 // flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default
-// strategy. Exit status: 0 every run flown, 1 a run failed (setup refused or aborted), 2 bad input
-// (command line, scenario file, --set) before anything flew.
+// strategy. Exit status: 0 every run flown to its end, 1 a run failed (setup refused, a file could
+// not be written, a crash, a divergence), 2 bad input (command line, scenario file, --set, --seed)
+// before anything flew, 128 + N when signal N (SIGINT, SIGTERM) stopped it: the run in progress
+// still finishes its files (outcome "interrupted").
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "SitlRunner.hpp"
+#include "StopSignal.hpp"
 
 namespace fs = std::filesystem;
 using namespace fullact::sitl;
@@ -18,14 +21,15 @@ int main(int argc, char** argv) {
       std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/paper_waypoints.yaml";
   std::string out_dir;
   std::vector<std::string> sets;
-  uint64_t seed = 0;
+  std::string seed_text;
   std::string variant_label;
   bool realtime = false;
   bool quiet = false;
   app.add_option("--scenario", scenario_path, "scenario file (YAML, docs/scenarios.md)");
   app.add_option("--out", out_dir, "output directory (default out/sitl/<scenario>)");
   app.add_option("--set", sets, "NAME=VALUE parameter override, after airframe and scenario");
-  auto* seed_opt = app.add_option("--seed", seed, "random seed, replaces the scenario's");
+  auto* seed_opt =
+      app.add_option("--seed", seed_text, "random seed in [0, 2^53], replaces the scenario's");
   app.add_option("--variant", variant_label,
                  "fly one of the scenario's variants by label, or 'all' for each in DIR/<label>");
   app.add_flag("--realtime", realtime, "pace the simulation to the wall clock");
@@ -42,8 +46,18 @@ int main(int argc, char** argv) {
   opt.realtime = realtime;
   opt.progress = !quiet;
   if (seed_opt->count() > 0) {
+    uint64_t seed = 0;
+    std::string why;
+    if (!parseSeed(seed_text, seed, why)) {
+      std::cerr << "fullact_sitl: " << why << "\n";
+      return 2;
+    }
     opt.seed = seed;
   }
+  opt.on_warning = [](const std::string& text) {
+    std::cerr << "fullact_sitl: warning: " << text << "\n";
+  };
+  opt.stop = &installStopSignals();
   for (const auto& s : sets) {
     std::pair<std::string, double> kv;
     std::string why;
@@ -89,10 +103,15 @@ int main(int argc, char** argv) {
 
   int failures = 0;
   for (const ScenarioVariant* v : runs) {
+    if (stopSignal() != 0) {
+      break;  // a signal ends the batch: the runs not started are not flown
+    }
     opt.out_dir = (runs.size() > 1) ? (fs::path(out_dir) / v->label).string() : out_dir;
     const RunResult r = runScenario(sc, v, opt);
     if (!r.ok) {
-      std::cerr << "fullact_sitl: " << r.error << "\n";
+      std::cerr << "fullact_sitl: " << sc.name << (v != nullptr ? " [" + v->label + "]" : "")
+                << ": " << r.error
+                << (r.files_complete ? " (files in " + opt.out_dir + ")" : std::string()) << "\n";
       ++failures;
       continue;
     }
@@ -103,6 +122,9 @@ int main(int argc, char** argv) {
         sc.name.c_str(), r.label.empty() ? "" : (" [" + r.label + "]").c_str(), s.maxTiltDeg(),
         s.maxAbsRollDeg(), s.maxAbsPitchDeg(), s.rmsPosErr(), s.simTimeS(),
         s.toJson()["wall_time_s"].get<double>(), opt.out_dir.c_str());
+  }
+  if (stopSignal() != 0) {
+    return 128 + stopSignal();
   }
   return failures == 0 ? 0 : 1;
 }

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "host_io.hpp"
 #include "scenario/ScenarioSchema.hpp"
 
 namespace fullact::sitl {
@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using T = ScenarioKeyType;
+using board::echo;
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -105,7 +106,7 @@ class Reader {
         for (const auto& a : allowed) {
           list += (list.empty() ? "" : ", ") + a;
         }
-        return fail(kv.first, join(at, key), "unknown key (allowed here: " + list + ")");
+        return fail(kv.first, join(at, echo(key)), "unknown key (allowed here: " + list + ")");
       }
       if (!seen.insert(key).second) {
         return fail(kv.first, join(at, key), "given twice");
@@ -172,7 +173,7 @@ class Reader {
       out = std::isnan(k->def) ? out : k->def != 0.0;
       return true;
     }
-    if (!n.IsScalar() || !isBoolText(n.Scalar())) {
+    if (!n.IsScalar() || quoted(n) || !isBoolText(n.Scalar())) {
       return fail(n, join(s.at, name), "must be true or false");
     }
     out = n.as<bool>();
@@ -195,10 +196,10 @@ class Reader {
     }
     const std::string key = join(s.at, name);
     long long v = 0;
-    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
+    if (!n.IsScalar() || quoted(n) || !YAML::convert<long long>::decode(n, v)) {
       return fail(
           n, key,
-          "must be a whole number" + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
+          "must be a whole number" + (n.IsScalar() ? ", got " + scalarText(n) : std::string()));
     }
     const auto lo = static_cast<long long>(k->lo);
     const auto hi = static_cast<long long>(k->hi);
@@ -233,7 +234,7 @@ class Reader {
     for (size_t i = 0; i < words.size(); ++i) {
       list += (i == 0 ? "" : (i + 1 == words.size() ? " or " : ", ")) + ("'" + words[i] + "'");
     }
-    return fail(n, key, "must be " + list + ", got '" + word + "'");
+    return fail(n, key, "must be " + list + ", got '" + echo(word) + "'");
   }
 
   // A finite number within the range of `k`.
@@ -242,11 +243,11 @@ class Reader {
       return fail(node, key, "must be a number");
     }
     double v = 0;
-    if (!YAML::convert<double>::decode(node, v) || isBoolText(node.Scalar())) {
-      return fail(node, key, "must be a number, got '" + node.Scalar() + "'");
+    if (quoted(node) || !YAML::convert<double>::decode(node, v) || isBoolText(node.Scalar())) {
+      return fail(node, key, "must be a number, got " + scalarText(node));
     }
     if (!std::isfinite(v)) {
-      return fail(node, key, "must be finite, got '" + node.Scalar() + "'");
+      return fail(node, key, "must be finite, got " + scalarText(node));
     }
     if ((k.lo_open ? !(v > k.lo) : !(v >= k.lo)) || !(v <= k.hi)) {
       return fail(node, key,
@@ -273,6 +274,11 @@ class Reader {
   }
 
  private:
+  // A quoted scalar ('5', "true") is a string in YAML, whatever it spells.
+  static bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+  static std::string scalarText(const YAML::Node& n) {
+    return quoted(n) ? "the string '" + echo(n.Scalar()) + "'" : "'" + echo(n.Scalar()) + "'";
+  }
   static bool isBoolText(const std::string& s) {
     static const std::set<std::string> words = {
         "true", "false", "True", "False", "TRUE", "FALSE", "yes", "no", "Yes", "No", "YES",
@@ -291,6 +297,47 @@ const ScenarioKey& schemaKey(const char* path) {
   return k != nullptr ? *k : none;
 }
 
+// yaml-cpp takes a quoted scalar that runs to the end of the file (`name: "abc` and a newline)
+// as if it were closed. Every quoted scalar of the tree must find its closing quote in the text.
+bool quoteClosed(const std::string& text, size_t pos) {
+  const char q = text[pos];
+  for (size_t i = pos + 1; i < text.size(); ++i) {
+    if (q == '"' && text[i] == '\\') {
+      ++i;  // escaped character
+    } else if (text[i] == q) {
+      if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+      } else {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool quotesClosed(Reader& r, const YAML::Node& node, const std::string& text) {
+  if (!node.IsDefined()) {
+    return true;
+  }
+  if (node.IsScalar()) {
+    const YAML::Mark m = node.Mark();
+    const bool is_quote =
+        m.pos >= 0 && static_cast<size_t>(m.pos) < text.size() &&
+        (text[static_cast<size_t>(m.pos)] == '"' || text[static_cast<size_t>(m.pos)] == '\'');
+    if (node.Tag() == "!" && is_quote && !quoteClosed(text, static_cast<size_t>(m.pos))) {
+      return r.fail(node, "", "unterminated quoted string (no closing quote before the end)");
+    }
+    return true;
+  }
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (node.IsMap() ? !(quotesClosed(r, it->first, text) && quotesClosed(r, it->second, text))
+                     : !quotesClosed(r, *it, text)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // ---- sections ----------------------------------------------------------------------------------
 
 bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
@@ -302,7 +349,7 @@ bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
   std::set<std::string> seen;
   for (const auto& kv : node) {
     const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-    const std::string key = path + "." + name;
+    const std::string key = path + "." + echo(name);
     if (!validParamName(name)) {
       return r.fail(kv.first, key, "not a parameter name (A-Z, 0-9, _, at most 16 characters)");
     }
@@ -316,6 +363,9 @@ bool readParamMap(Reader& r, const YAML::Node& node, const std::string& path,
       return false;
     }
     std::string why;
+    if (opt.check_parameter_name && !opt.check_parameter_name(name, false, why)) {
+      return r.fail(kv.first, key, why.empty() ? "rejected" : why);
+    }
     if (opt.check_parameter && !opt.check_parameter(name, p.value, why)) {
       return r.fail(kv.first, key, why.empty() ? "rejected" : why);
     }
@@ -403,11 +453,14 @@ bool readParamChanges(Reader& r, const YAML::Node& n, const ScenarioLoadOptions&
     if (!validParamName(pc.name)) {
       return r.fail(
           c["name"], key + ".name",
-          "'" + pc.name + "' is not a parameter name (A-Z, 0-9, _, at most 16 characters)");
+          "'" + echo(pc.name) + "' is not a parameter name (A-Z, 0-9, _, at most 16 characters)");
     }
     std::string why;
-    if (opt.check_parameter && !opt.check_parameter(pc.name, pc.value, why)) {
+    if (opt.check_parameter_name && !opt.check_parameter_name(pc.name, true, why)) {
       return r.fail(c["name"], key + ".name", why.empty() ? "rejected" : why);
+    }
+    if (opt.check_parameter && !opt.check_parameter(pc.name, pc.value, why)) {
+      return r.fail(c["value"], key + ".value", why.empty() ? "rejected" : why);
     }
     sc.parameter_changes.push_back(pc);
   }
@@ -458,6 +511,10 @@ bool readWalls(Reader& r, const YAML::Node& n, Scenario& sc) {
                                  wall.normal[2] * wall.normal[2]);
     if (!(len > 1e-9)) {
       return r.fail(n[i]["normal"], key + ".normal", "must not be the zero vector");
+    }
+    if (wall.normal[2] != 0.0) {
+      return r.fail(n[i]["normal"], key + ".normal",
+                    "must be horizontal (z = 0): walls are vertical");
     }
     for (double& c : wall.normal) {
       c /= len;
@@ -520,14 +577,10 @@ bool readVariants(Reader& r, const YAML::Node& n, const ScenarioLoadOptions& opt
     ScenarioVariant var;
     var.line = Reader::lineOf(v);
     if (!r.open(v, "variants[]", key, s) || !r.get(s, "label", var.label)) return false;
-    const bool label_ok =
-        !var.label.empty() && std::all_of(var.label.begin(), var.label.end(), [](char c) {
-          return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 c == '_' || c == '-';
-        });
-    if (!label_ok) {
+    if (!validRunName(var.label)) {
       return r.fail(v["label"], key + ".label",
-                    "'" + var.label + "' must be letters, digits, '_' or '-' (it names a folder)");
+                    "'" + echo(var.label) +
+                        "' must be 1 to 64 letters, digits, '_' or '-' (it names a folder)");
     }
     if (!labels.insert(var.label).second) {
       return r.fail(v["label"], key + ".label", "'" + var.label + "' used twice");
@@ -559,10 +612,16 @@ bool resolveAirframe(Reader& r, const YAML::Node& node, const std::string& base_
   }
   for (const fs::path& c : candidates) {
     std::error_code ec;
-    if (fs::is_regular_file(c, ec)) {
+    const fs::file_status st = fs::status(c, ec);
+    if (fs::is_regular_file(st)) {
       out = fs::weakly_canonical(c, ec).string();
       if (ec) out = c.lexically_normal().string();
       return true;
+    }
+    if (fs::exists(st)) {
+      return r.fail(node, "airframe",
+                    "'" + echo(c.lexically_normal().string(), 512) + "' is " +
+                        (fs::is_directory(st) ? "a directory" : "not a regular file"));
     }
   }
   if (!opt.require_airframe) {
@@ -573,7 +632,8 @@ bool resolveAirframe(Reader& r, const YAML::Node& node, const std::string& base_
   for (const fs::path& c : candidates) {
     tried += (tried.empty() ? "" : ", ") + c.lexically_normal().string();
   }
-  return r.fail(node, "airframe", "file '" + text + "' not found (looked at " + tried + ")");
+  return r.fail(node, "airframe",
+                "file '" + echo(text) + "' not found (looked at " + echo(tried, 512) + ")");
 }
 
 bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir,
@@ -582,9 +642,20 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
     return r.failLine(0, "", "empty scenario (expected a mapping of keys, see docs/scenarios.md)");
   }
   Section s;
+  const std::string file_name = sc.name;
   if (!r.open(root, "", "", s) || !r.get(s, "name", sc.name) ||
       !r.get(s, "description", sc.description)) {
     return false;
+  }
+  if (!validRunName(sc.name)) {
+    // The name becomes an output folder (out/sitl/<name>) and a ULog string.
+    const std::string rule = " (1 to 64 letters, digits, '_' or '-': it names the output folder)";
+    if (root["name"].IsDefined()) {
+      return r.fail(root["name"], "name", "'" + echo(sc.name) + "' is not a valid name" + rule);
+    }
+    return r.failLine(
+        0, "name",
+        "the file name '" + echo(file_name) + "' cannot name the run" + rule + ": give a `name`");
   }
   if (root["airframe"].IsDefined() &&
       !resolveAirframe(r, root["airframe"], base_dir, opt, sc.airframe)) {
@@ -597,6 +668,19 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
     return false;
   }
   sc.seed = static_cast<uint64_t>(seed);
+  // Whole steps only: nothing is rounded silently (kScenarioStepHz).
+  const double steps = sc.duration_s * kScenarioStepHz;
+  if (std::fabs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
+    return r.fail(root["duration_s"], "duration_s",
+                  fmt(sc.duration_s) + " s is not a whole number of the " +
+                      fmt(1e3 / kScenarioStepHz) + " ms simulation steps");
+  }
+  const double per_sample = kScenarioStepHz / sc.log_rate_hz;
+  if (std::fabs(per_sample - std::round(per_sample)) > 1e-9 * per_sample) {
+    return r.fail(root["log_rate_hz"], "log_rate_hz",
+                  fmt(sc.log_rate_hz) + " Hz does not divide the " + fmt(kScenarioStepHz) +
+                      " Hz simulation rate (e.g. 1000, 500, 250, 200, 100, 50, 10)");
+  }
   if (root["initial"].IsDefined() && !readInitial(r, root["initial"], sc)) return false;
   if (root["parameters"].IsDefined() &&
       !readParamMap(r, root["parameters"], "parameters", schemaKey("parameters"), opt,
@@ -642,10 +726,23 @@ bool parseScenario(const std::string& yaml_text, const std::string& file_label,
   Reader r(file_label);
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1) {
+      r.failLine(Reader::lineOf(docs[1]), "",
+                 "a second YAML document ('---'): a scenario file holds one scenario");
+      error = r.error();
+      return false;
+    }
+    if (!docs.empty()) {
+      root = docs.front();
+    }
   } catch (const YAML::Exception& e) {
     error = file_label + ":" + std::to_string(e.mark.line + 1) + ":" +
-            std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg;
+            std::to_string(e.mark.column + 1) + ": YAML syntax error: " + echo(e.msg, 200);
+    return false;
+  }
+  if (!quotesClosed(r, root, yaml_text)) {
+    error = r.error();
     return false;
   }
   Scenario sc;
@@ -669,15 +766,19 @@ bool parseScenario(const std::string& yaml_text, const std::string& file_label,
 
 bool loadScenario(const std::string& path, Scenario& out, std::string& error,
                   const ScenarioLoadOptions& options) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    error = path + ": cannot read scenario file";
+  std::string text;
+  if (!board::readInputFile(path, text, error)) {
     return false;
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
   const std::string base = fs::path(path).parent_path().string();
-  return parseScenario(ss.str(), path, base, out, error, options);
+  return parseScenario(text, path, base, out, error, options);
+}
+
+bool validRunName(const std::string& text) {
+  return !text.empty() && text.size() <= 64 && std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
 }
 
 }  // namespace fullact::sitl

@@ -20,6 +20,11 @@ using ScenarioVec3 = std::array<double, 3>;
 // Degrees of the *_deg fields to radians, in double (the model's precision).
 constexpr double degToRad(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
+// The SITL steps plant and controller together at the rate loop's 1 kHz: a flight lasts a whole
+// number of steps and a log sample falls every whole number of steps, so the loader refuses a
+// `duration_s` or a `log_rate_hz` that would have to be rounded.
+constexpr double kScenarioStepHz = 1000.0;
+
 struct ScenarioWaypoint {
   ScenarioVec3 position{};  // m, NED
   double yaw_deg{0};
@@ -104,7 +109,7 @@ struct ScenarioVariant {
 
 struct Scenario {
   std::string path;  // the file loaded
-  std::string name;  // `name`, default: file name without extension
+  std::string name;  // `name`, default: file name without extension (validRunName)
   std::string description;
   std::string airframe;             // resolved path of the airframe file, "" = the runner's default
   ScenarioVec3 initial_position{};  // m, NED
@@ -133,10 +138,18 @@ struct ScenarioLoadOptions {
   std::string repo_root;
   // Fail when the airframe file does not exist.
   bool require_airframe{true};
-  // Optional check of parameter names and values (the runner passes one backed by the parameter
-  // table): return false with `why` to reject; the loader adds file, line and key.
+  // Optional checks of parameter names and values (the runner passes ones backed by the parameter
+  // table): return false with `why` to reject; the loader adds file, line and key. The name check
+  // comes first and is reported at the name; `in_flight` is true for `parameter_changes`, which
+  // change a parameter during the flight. The value check's refusal is reported at the value.
+  std::function<bool(const std::string& name, bool in_flight, std::string& why)>
+      check_parameter_name;
   std::function<bool(const std::string& name, double value, std::string& why)> check_parameter;
 };
+
+// Whether `text` may name a run or a variant: it names an output folder, so 1 to 64 letters,
+// digits, '_' or '-'.
+bool validRunName(const std::string& text);
 
 // Loads and validates a scenario file (keys, defaults and ranges: ScenarioSchema.hpp). On failure
 // `out` is left unchanged and `error` says what and where.

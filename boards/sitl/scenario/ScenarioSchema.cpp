@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fullact/control_allocation/AirframeGeometry.hpp"
+#include "scenario/Scenario.hpp"
 
 namespace fullact::sitl {
 
@@ -53,17 +54,22 @@ ScenarioKey ranged(ScenarioKey k, const char* range_text) {
 std::vector<ScenarioKey> buildTable() {
   return {
       // ---- top level ----
-      text("name", T::String, "file name without `.yaml`", "name in summaries and plots"),
+      ranged(text("name", T::String, "file name without `.yaml`",
+                  "name in summaries and plots; names the default output folder"),
+             "1 to 64 letters, digits, `_`, `-`"),
       text("description", T::String, "\"\"", "free text"),
       ranged(text("airframe", T::Path, "the runner's default airframe",
                   "airframe parameter file (`.params`); a relative path is looked up next to the "
                   "scenario file, then from the repository root"),
              "file must exist"),
-      openBelow(key("duration_s", T::Number, "s", 30, 0, kMaxTime, "simulated flight time")),
+      ranged(openBelow(key("duration_s", T::Number, "s", 30, 0, kMaxTime, "simulated flight time")),
+             "(0, 36000], whole ms"),
       ranged(key("seed", T::Integer, "", 1, 0, 9007199254740992.0,
                  "seed of every random process (turbulence, noise); `--seed` overrides"),
              "[0, 2^53]"),
-      openBelow(key("log_rate_hz", T::Number, "Hz", 100, 0, 10000, "rate of the CSV/ULog samples")),
+      ranged(openBelow(key("log_rate_hz", T::Number, "Hz", 100, 0, kScenarioStepHz,
+                           "rate of the CSV/ULog samples (the last step is always logged)")),
+             "divides 1000: 1000, 500, 250, 200, 125, 100, ..."),
       section("initial", T::Mapping, "", "start state, below"),
       key("initial.position", T::Vec3, "m", 0, -kMaxPos, kMaxPos, "start position"),
       key("initial.velocity", T::Vec3, "m/s", 0, -100, 100, "start velocity"),
@@ -83,14 +89,21 @@ std::vector<ScenarioKey> buildTable() {
       section("parameter_changes", T::List, "none", "timed parameter changes, below",
               "Applied when the simulated time reaches `time_s` (e.g. `{time_s: 10, name: "
               "FA_ATT_MODE, value: 2}` switches to zero-tilt mid-flight, bumplessly at "
-              "`FA_SW_RATE`). Sorted by time when loaded, file order kept for equal times. Each "
-              "change is also written to the ULog as a parameter message."),
+              "`FA_SW_RATE`). Sorted by time when loaded, file order kept for equal times. When a "
+              "change falls due the runner checks it with the controller's whole parameter set "
+              "(`FlightController::checkParameters`): a change the controller would refuse (e.g. "
+              "`MPC_THR_HOVER` below `MPC_THR_MIN`) is not made; a geometry change (`CA_ROTOR*`, "
+              "`CA_R_REV`) waits for the next disarm. Each change is written to the ULog as a "
+              "parameter message with the value in force, and refused or deferred ones as a "
+              "warning on stderr and in the ULog; all are listed in summary.json "
+              "(`parameter_changes`). `SIH_*` parameters build the plant, which is built once: "
+              "they cannot change in flight."),
       ranged(required(key("parameter_changes[].time_s", T::Number, "s", 0, 0, kMaxTime,
                           "simulated time of the change")),
              "[0, `duration_s`]"),
       ranged(required(text("parameter_changes[].name", T::String, "",
                            "parameter name (`A-Z`, `0-9`, `_`, at most 16 characters)")),
-             "a FullAct parameter"),
+             "a FullAct parameter, not `SIH_*`"),
       ranged(required(key("parameter_changes[].value", T::Number, "", 0, -kMaxParam, kMaxParam,
                           "the new value")),
              "per parameter"),
@@ -150,23 +163,30 @@ std::vector<ScenarioKey> buildTable() {
               "penetration with Coulomb friction along the surface."),
       required(
           key("walls[].point", T::Vec3, "m", 0, -kMaxPos, kMaxPos, "a point on the wall surface")),
-      ranged(required(key("walls[].normal", T::Vec3, "", 0, -1e6, 1e6, "normalized when loaded")),
-             "not zero, each within +-1e6"),
-      openBelow(key("walls[].stiffness_npm", T::Number, "N/m", 2000, 0, 1e7,
-                    "normal force per metre of penetration")),
-      key("walls[].damping_nspm", T::Number, "N s/m", 100, 0, 1e6,
-          "normal force per m/s of penetration speed"),
+      ranged(required(key("walls[].normal", T::Vec3, "", 0, -1e6, 1e6,
+                          "normalized when loaded; walls are vertical")),
+             "horizontal (z = 0), not zero, each within +-1e6"),
+      ranged(openBelow(key("walls[].stiffness_npm", T::Number, "N/m", 2000, 0, 1e7,
+                           "normal force per metre of penetration")),
+             "(0, 1e7], and stable at the 1 ms step for the vehicle's mass (the runner names the "
+             "limit)"),
+      ranged(key("walls[].damping_nspm", T::Number, "N s/m", 100, 0, 1e6,
+                 "normal force per m/s of penetration speed"),
+             "[0, 1e6], and stable at the 1 ms step for the vehicle's mass (the runner names the "
+             "limit)"),
       key("walls[].friction", T::Number, "-", 0.3, 0, 2, "Coulomb friction coefficient"),
 
       section("external_forces", T::List, "none", "below",
-              "A constant force and torque applied at the centre of mass during the window."),
+              "A constant force and torque applied at the centre of mass during the window, "
+              "in NED axes or in body axes (FRD, turning with the vehicle). A wrench that spins "
+              "the vehicle faster than the 1 ms step integrates ends the run as diverged."),
       key("external_forces[].start_s", T::Number, "s", 0, 0, kMaxTime, "start of the window"),
       openBelow(key("external_forces[].duration_s", T::Number, "s", 1, 0, kMaxTime, "its length")),
       key("external_forces[].force_n", T::Vec3, "N", 0, -1e4, 1e4, "force"),
       key("external_forces[].torque_nm", T::Vec3, "N m", 0, -1e3, 1e3, "torque"),
       [] {
         ScenarioKey k = text("external_forces[].frame", T::Choice, "`ned`",
-                             "frame of force and torque (`body`: both FRD)");
+                             "axes of force and torque (`body`: both FRD)");
         k.choices = "ned|body";
         return k;
       }(),
@@ -174,8 +194,9 @@ std::vector<ScenarioKey> buildTable() {
       section("failures", T::List, "none", "below",
               "From `time_s` on the rotor produces `efficiency` times its commanded thrust; 0 is a "
               "dead rotor. The runner rejects a rotor index the airframe does not have."),
-      required(key("failures[].rotor", T::Integer, "", 0, 0, kMaxRotors - 1,
-                   "rotor index, 0-based as `CA_ROTORn`")),
+      ranged(required(key("failures[].rotor", T::Integer, "", 0, 0, kMaxRotors - 1,
+                          "rotor index, 0-based as `CA_ROTORn`")),
+             "[0, 11], below the airframe's rotor count"),
       ranged(required(
                  key("failures[].time_s", T::Number, "s", 0, 0, kMaxTime, "when the rotor fails")),
              "[0, `duration_s`]"),
@@ -196,7 +217,7 @@ std::vector<ScenarioKey> buildTable() {
               "`--variant LABEL`, or every variant with `--variant all`, each into "
               "`DIR/<label>/`. Without variants the scenario is flown once."),
       ranged(required(text("variants[].label", T::String, "", "names the run's output folder")),
-             "letters, digits, `_`, `-`; unique"),
+             "1 to 64 letters, digits, `_`, `-`; unique"),
       ranged(shown(key("variants[].parameters", T::ParamMap, "", kNone, -kMaxParam, kMaxParam,
                        "applied after the scenario's `parameters`, before `--set`"),
                    "none"),

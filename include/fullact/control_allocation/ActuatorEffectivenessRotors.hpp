@@ -19,6 +19,8 @@ class ActuatorEffectivenessRotors {
 
   // True when a geometry parameter (CA_ROTOR*, CA_R_REV) changed since the last load().
   bool geometryChanged(const ParameterStore& store) const;
+  // Whether `id` is one of those geometry parameters (applied by load() only, so never in flight).
+  static bool isGeometryParameter(ParamId id);
 
   const Effectiveness& effectiveness() const { return effectiveness_; }
   // The attainable lateral thrust of the geometry (all zero for an underactuated one).

@@ -144,6 +144,8 @@ class ParameterStore {
 // Format: lines starting with '#' are comments; every other non-blank line is
 //   vehicle_id <TAB> component_id <TAB> name <TAB> value <TAB> type
 // with type the MAV_PARAM_TYPE: 6 = INT32, 9 = REAL32. Fields may be separated by tabs or spaces.
+// Every parameter line must carry the same vehicle and component id (one file, one component); a
+// UTF-8 byte order mark at the start is skipped.
 
 constexpr int kMavParamTypeInt32 = 6;
 constexpr int kMavParamTypeReal32 = 9;

@@ -101,7 +101,8 @@ inline bool parseField(const std::string& s, Field& f) {
     type = type.substr(0, br);
   }
   f.type = type;
-  return typeSize(type) > 0 && f.count > 0;
+  // An empty string (char[0], e.g. the plain scenario's variant) is a valid array.
+  return typeSize(type) > 0 && (f.count > 0 || (f.is_array && f.count == 0));
 }
 
 // Parses `bytes`; on failure returns false with a message naming the offset.

@@ -289,6 +289,12 @@ TEST(Summary, HandComputedValues) {
                                                 "takeoff_s",
                                                 "samples",
                                                 "flying_samples",
+                                                "outcome",
+                                                "outcome_s",
+                                                "outcome_reason",
+                                                "att_modes_flown",
+                                                "thr_modes_flown",
+                                                "parameter_changes",
                                                 "scenario"};
   EXPECT_EQ(keys, expect_keys);
   EXPECT_EQ(j["waypoint_reached_s"].size(), 2u);
@@ -360,12 +366,12 @@ TEST(Summary, WritesJsonFile) {
   EXPECT_TRUE(j.contains("max_lateral_thrust"));
   EXPECT_FALSE(sum.writeFile(dir + "/missing/summary.json", err));
   EXPECT_NE(err.find("cannot create"), std::string::npos);
-  // Text that is not UTF-8 is refused with a message, not an exception.
+  // Text that is not UTF-8 never makes the JSON writer throw: the byte is written as U+FFFD.
   nlohmann::ordered_json extra;
   extra["scenario"] = std::string("bad \xff name");
-  err.clear();
-  EXPECT_FALSE(sum.writeFile(dir + "/bad.json", err, extra));
-  EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
+  ASSERT_TRUE(sum.writeFile(dir + "/bad.json", err, extra)) << err;
+  const auto bad = nlohmann::json::parse(log_test::readText(dir + "/bad.json"));
+  EXPECT_EQ(bad["scenario"].get<std::string>(), "bad \xef\xbf\xbd name");
 }
 
 TEST(EulerHelpers, MatchHandComputedAngles) {

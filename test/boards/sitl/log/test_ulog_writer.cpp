@@ -16,8 +16,8 @@ using fullact::sitl::UlogWriter;
 
 namespace {
 
-std::vector<uint8_t> bytesOf(const std::ostringstream& os) {
-  const std::string s = os.str();
+std::vector<uint8_t> bytesOf(const UlogWriter& w) {
+  const std::string& s = w.pending();
   return std::vector<uint8_t>(s.begin(), s.end());
 }
 
@@ -44,20 +44,18 @@ const std::vector<UlogField> kSimple = {
 }  // namespace
 
 TEST(UlogWriter, HeaderAndFlagBitsAreExactBytes) {
-  std::ostringstream os;
-  UlogWriter w(os, 0x0102030405060708ull);
+  UlogWriter w(0x0102030405060708ull);
   std::vector<uint8_t> expect = {'U',  'L',  'o',  'g',  0x01, 0x12, 0x35, 0x01,
                                  0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x01};
   expect = cat(expect, msg('B', std::vector<uint8_t>(40, 0)));
-  EXPECT_EQ(bytesOf(os), expect);
-  EXPECT_EQ(bytesOf(os).size(), 16u + 3u + 40u);
+  EXPECT_EQ(bytesOf(w), expect);
+  EXPECT_EQ(bytesOf(w).size(), 16u + 3u + 40u);
   EXPECT_FALSE(w.inDataSection());
 }
 
 TEST(UlogWriter, DefinitionAndDataMessagesAreExactBytes) {
-  std::ostringstream os;
-  UlogWriter w(os, 0);
-  const size_t head = bytesOf(os).size();
+  UlogWriter w(0);
+  const size_t head = bytesOf(w).size();
   std::string err;
   ASSERT_TRUE(w.addFormat("t", kSimple, err)) << err;
   EXPECT_EQ(w.formatSize("t"), 8u + 12u + 4u);
@@ -88,21 +86,20 @@ TEST(UlogWriter, DefinitionAndDataMessagesAreExactBytes) {
                        0x00, 0x00, 0x00, 0x3F, 0x07, 0x00, 0x00, 0x00}));           // 0.5, 7
   e = cat(e, msg('P', cat(cat({9}, str("float P_F")), {0x00, 0x00, 0x80, 0xBF})));  // -1.0f
   e = cat(e, msg('L', {'6', 0x10, 0, 0, 0, 0, 0, 0, 0, 'h', 'i'}));
-  const std::vector<uint8_t> all = bytesOf(os);
+  const std::vector<uint8_t> all = bytesOf(w);
   ASSERT_GE(all.size(), head);
   EXPECT_EQ(std::vector<uint8_t>(all.begin() + static_cast<long>(head), all.end()), e);
 }
 
 TEST(UlogWriter, RefusalsNameTheProblemAndWriteNothing) {
-  std::ostringstream os;
-  UlogWriter w(os, 0);
+  UlogWriter w(0);
   std::string err;
   ASSERT_TRUE(w.addFormat("ok", kSimple, err));
-  const size_t before = os.str().size();
+  const size_t before = w.pending().size();
   auto refused = [&](bool ok, const char* needle) {
     EXPECT_FALSE(ok);
     EXPECT_NE(err.find(needle), std::string::npos) << err;
-    EXPECT_EQ(os.str().size(), before) << "refused call wrote bytes: " << needle;
+    EXPECT_EQ(w.pending().size(), before) << "refused call wrote bytes: " << needle;
     err.clear();
   };
   refused(w.addFormat("no_ts", {{UlogType::Float, "x", 0}}, err), "timestamp");
@@ -133,11 +130,11 @@ TEST(UlogWriter, RefusalsNameTheProblemAndWriteNothing) {
 
   const int id = w.addSubscription("ok", 0, err);
   ASSERT_EQ(id, 0);
-  const size_t after_sub = os.str().size();
+  const size_t after_sub = w.pending().size();
   auto refusedData = [&](bool ok, const char* needle) {
     EXPECT_FALSE(ok);
     EXPECT_NE(err.find(needle), std::string::npos) << err;
-    EXPECT_EQ(os.str().size(), after_sub);
+    EXPECT_EQ(w.pending().size(), after_sub);
     err.clear();
   };
   refusedData(w.addFormat("late", kSimple, err), "after the data section");
@@ -183,8 +180,7 @@ TEST(UlogWriter, RandomRoundTripThroughIndependentReader) {
                             UlogType::Int32,  UlogType::UInt32, UlogType::UInt64, UlogType::Float,
                             UlogType::Double, UlogType::Bool};
   for (int trial = 0; trial < 200; ++trial) {
-    std::ostringstream os;
-    UlogWriter w(os, static_cast<uint64_t>(trial));
+    UlogWriter w(static_cast<uint64_t>(trial));
     std::string err;
     const int n_formats = 1 + static_cast<int>(rng() % 4);
     std::vector<std::vector<UlogField>> defs;
@@ -268,7 +264,7 @@ TEST(UlogWriter, RandomRoundTripThroughIndependentReader) {
       expected[f].push_back(vals);
     }
     ulog_test::File file;
-    ASSERT_TRUE(ulog_test::parse(bytesOf(os), file, err)) << err;
+    ASSERT_TRUE(ulog_test::parse(bytesOf(w), file, err)) << err;
     EXPECT_EQ(file.start_timestamp, static_cast<uint64_t>(trial));
     for (int f = 0; f < n_formats; ++f) {
       const std::string name = "topic_" + std::to_string(f);

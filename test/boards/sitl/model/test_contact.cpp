@@ -89,6 +89,69 @@ TEST(SimGround, TouchdownLevelsAndKeepsHeading) {
   EXPECT_GT(sim.touchdownSpeed(), 1.0);
 }
 
+// The impacts a multirotor does not survive: a touchdown faster than the crash speed (3 m/s: a fall
+// from about 0.46 m), or a tilt beyond 90 deg within 0.3 m of the ground. A gentler touchdown, or a
+// vehicle upside down high above the ground, is no crash.
+TEST(SimGround, ImpactsBeyondTheLimitsAreCrashes) {
+  struct Case {
+    double height;  // m, start of a free fall from rest
+    double roll;    // rad
+    bool crashed;
+  };
+  const Case cases[] = {
+      {0.40, 0.0, false},                     // 2.8 m/s at touchdown
+      {0.50, 0.0, true},                      // 3.1 m/s
+      {2.00, 0.0, true},  {0.20, 2.0, true},  // upside down near the ground
+      {0.25, 1.4, false},                     // 80 deg, landing on its side slowly
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.height);
+    VehicleDesc v = paperHexarotor();
+    v.drag_linear = 0.0;  // a free fall: sqrt(2 g h) at touchdown
+    Simulator sim;
+    std::string why;
+    ASSERT_TRUE(sim.init(v, EnvironmentDesc{}, 1e-3, why)) << why;
+    State s;
+    s.position = Vec3d(0.0, 0.0, -c.height);
+    s.attitude = Quatd(Eigen::AngleAxisd(c.roll, Vec3d::UnitX()));
+    sim.setState(s);
+    for (int k = 0; k < 1000 && !sim.landed(); ++k) {
+      sim.step(Commands{});
+    }
+    ASSERT_TRUE(sim.landed());
+    const Impact& i = sim.impact();
+    EXPECT_EQ(i.crashed, c.crashed);
+    if (c.crashed) {
+      EXPECT_GT(i.time, 0.0);
+      EXPECT_LE(i.time, sim.time());
+      if (c.roll == 0.0) {
+        EXPECT_NEAR(i.vertical_speed, std::sqrt(2.0 * kGravity * c.height), 0.02);
+        EXPECT_NEAR(i.vertical_speed, sim.touchdownSpeed(), 1e-12);
+      } else {
+        EXPECT_NEAR(i.tilt, c.roll, 1e-9);
+        EXPECT_NEAR(i.height, c.height, 1e-4);  // at the first step: it starts inside the clearance
+      }
+    }
+  }
+  // Upside down but high: no crash until it comes near the ground.
+  Simulator sim;
+  std::string why;
+  EnvironmentDesc env;
+  ASSERT_TRUE(sim.init(paperHexarotor(), env, 1e-3, why)) << why;
+  State s;
+  s.position = Vec3d(0.0, 0.0, -10.0);
+  s.attitude = Quatd(Eigen::AngleAxisd(3.0, Vec3d::UnitX()));
+  sim.setState(s);
+  for (int k = 0; k < 1000; ++k) {
+    sim.step(Commands{});
+  }
+  EXPECT_FALSE(sim.impact().crashed);
+  // Limits that make no sense are refused.
+  env.ground.crash_speed = 0.0;
+  EXPECT_FALSE(sim.init(paperHexarotor(), env, 1e-3, why));
+  EXPECT_NE(why.find("crash limits"), std::string::npos) << why;
+}
+
 TEST(SimGround, DisabledGroundLetsTheBodyFallThrough) {
   Simulator sim;
   std::string why;

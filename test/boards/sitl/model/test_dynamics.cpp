@@ -109,6 +109,49 @@ TEST(SimDynamics, PureTorqueGivesInverseInertiaTimesTorque) {
   EXPECT_LT(sim.forces().acceleration.head<2>().norm(), 1e-12);  // no force from a pure torque
 }
 
+// An injected wrench in NED or in body axes, on a vehicle yawed 90 deg (body x = East) and rolled:
+// a body force turns with the vehicle, a NED torque is turned into the body's axes.
+TEST(SimDynamics, InjectedWrenchAxes) {
+  VehicleDesc v = paperHexarotor();
+  v.drag_angular = 0.0;
+  v.drag_linear = 0.0;
+  const Quatd q =
+      Quatd(Eigen::AngleAxisd(M_PI / 2, Vec3d::UnitZ()) * Eigen::AngleAxisd(0.3, Vec3d::UnitX()));
+  const Mat3d r = q.toRotationMatrix();
+  struct Case {
+    Axes force_axes;
+    Axes torque_axes;
+    Vec3d accel;  // m/s^2, NED, gravity included
+    Vec3d alpha;  // rad/s^2, body
+  };
+  const Vec3d f(2.0, 0.0, 0.0);
+  const Vec3d tau(0.0, 0.0, 0.5);
+  const Vec3d g(0.0, 0.0, kGravity);
+  const Case cases[] = {
+      {Axes::Ned, Axes::Body, f / v.mass + g, v.inertia.inverse() * tau},
+      {Axes::Body, Axes::Body, r * f / v.mass + g, v.inertia.inverse() * tau},
+      {Axes::Ned, Axes::Ned, f / v.mass + g, v.inertia.inverse() * (r.transpose() * tau)},
+      {Axes::Body, Axes::Ned, r * f / v.mass + g, v.inertia.inverse() * (r.transpose() * tau)},
+  };
+  // Body x along East: a body force of (2, 0, 0) pushes East, not North.
+  EXPECT_LT((r * f - Vec3d(0.0, 2.0, 0.0)).norm(), 1e-12);
+  for (const Case& c : cases) {
+    EnvironmentDesc env = emptySky();
+    env.wrenches.push_back({0.0, 1.0, f, tau, c.force_axes, c.torque_axes});
+    Simulator sim;
+    std::string why;
+    ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
+    State s;
+    s.position = Vec3d(0.0, 0.0, -50.0);
+    s.attitude = q;
+    sim.setState(s);
+    const Forces fo = sim.evaluate();
+    EXPECT_LT((fo.acceleration - c.accel).norm(), 1e-12);
+    EXPECT_LT((fo.angular_acceleration - c.alpha).norm(), 1e-12);
+    EXPECT_LT((fo.external_force - (c.accel - g) * v.mass).norm(), 1e-12);  // reported in NED
+  }
+}
+
 TEST(SimDynamics, TorqueFreeRotationConservesEnergyAndMomentum) {
   VehicleDesc v = paperHexarotor();
   v.inertia = skewInertia();

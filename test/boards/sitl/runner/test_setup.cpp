@@ -76,7 +76,8 @@ TEST(ParameterLayers, RefusalsNameTheirLayer) {
             "no airframe: the scenario names none and no default was given");
   Scenario missing = sc;
   missing.airframe = "/nonexistent/frame.params";
-  EXPECT_EQ(refused(missing, nullptr, {}, ""), "airframe /nonexistent/frame.params: cannot open");
+  EXPECT_EQ(refused(missing, nullptr, {}, ""),
+            "airframe /nonexistent/frame.params: cannot open: No such file or directory");
 
   Scenario bad = sc;
   bad.parameters[1].value = 99;
@@ -123,6 +124,67 @@ TEST(ParameterLayers, OverrideTextAndTableCheck) {
   EXPECT_EQ(scenarioLoadOptions("/repo").repo_root, "/repo");
 }
 
+// The plant is built once, from SIH_* at the start: the loader refuses one in parameter_changes,
+// at its name and line (it used to be logged as set while the model flew on unchanged). --seed
+// takes the scenario key's range.
+TEST(ParameterLayers, PlantParametersCannotChangeInFlight) {
+  std::string why;
+  EXPECT_TRUE(checkParameterName("SIH_MASS", false, why));
+  EXPECT_FALSE(checkParameterName("SIH_MASS", true, why));
+  EXPECT_TRUE(checkParameterName("MPC_XY_P", true, why));
+  Scenario sc;
+  EXPECT_FALSE(
+      parseScenario("duration_s: 5\nparameter_changes:\n"
+                    "  - {time_s: 1, name: SIH_MASS, value: 20}\n",
+                    "s.yaml", "", sc, why, scenarioLoadOptions("")));
+  EXPECT_EQ(why.rfind("s.yaml:3: parameter_changes[0].name: SIH_MASS describes the simulated "
+                      "vehicle",
+                      0),
+            0u)
+      << why;
+  EXPECT_TRUE(
+      parseScenario("parameters: {SIH_MASS: 7}\n", "s.yaml", "", sc, why, scenarioLoadOptions("")))
+      << why;
+  uint64_t seed = 0;
+  EXPECT_TRUE(parseSeed("9007199254740992", seed, why));
+  EXPECT_EQ(seed, 9007199254740992u);
+  for (const char* bad :
+       {"-1", "9007199254740993", "18446744073709551616", "1e3", "", " 1", "0x1"}) {
+    EXPECT_FALSE(parseSeed(bad, seed, why)) << bad;
+    EXPECT_EQ(why, std::string("--seed ") + bad + ": must be a whole number within [0, 2^53]");
+  }
+}
+
+// What the scenario asks of the vehicle, checked before flight with the file and line: a wall too
+// stiff or too damped for the vehicle at the 1 ms step (the documented range allows 1e7 N/m; the
+// model refused it later without a line), a failing rotor the airframe does not have.
+TEST(SitlSetup, ScenarioChecksAgainstTheVehicleNameTheLine) {
+  Scenario sc;
+  sc.path = "w.yaml";
+  sc.airframe = kHexa;
+  ScenarioWall wall;
+  wall.normal = {-1, 0, 0};
+  wall.stiffness_npm = 1e7;
+  wall.line = 9;
+  sc.walls = {wall};
+  SitlVehicle v;
+  std::string why;
+  EXPECT_FALSE(v.setUp(sc, nullptr, SetupOptions{}, why));
+  EXPECT_EQ(why.rfind("w.yaml:9: walls[0].stiffness_npm: 1e+07 N/m is too stiff for this vehicle "
+                      "at the 1 ms step (at most ",
+                      0),
+            0u)
+      << why;
+  sc.walls[0].stiffness_npm = 2000;
+  sc.walls[0].damping_nspm = 1e6;
+  SitlVehicle v2;
+  EXPECT_FALSE(v2.setUp(sc, nullptr, SetupOptions{}, why));
+  EXPECT_EQ(why.rfind("w.yaml:9: walls[0].damping_nspm: ", 0), 0u) << why;
+  sc.walls[0].damping_nspm = 100;
+  SitlVehicle v3;
+  EXPECT_TRUE(v3.setUp(sc, nullptr, SetupOptions{}, why)) << why;
+}
+
 TEST(SitlSetup, EnvironmentOfAScenario) {
   Scenario sc;
   sc.wind.steady_mps = {1, 2, 0};
@@ -141,9 +203,7 @@ TEST(SitlSetup, EnvironmentOfAScenario) {
   sc.failures = {{2, 7.5, 0.25, 3}};
   sc.sensor_noise = {0.01, 0.02, 180.0, 90.0};
 
-  fullact::sim::EnvironmentDesc env;
-  std::string why;
-  ASSERT_TRUE(environmentOf(sc, 42, env, why)) << why;
+  fullact::sim::EnvironmentDesc env = environmentOf(sc, 42);
   EXPECT_EQ(env.seed, 42u);
   EXPECT_EQ(env.wind.steady, Vec3d(1, 2, 0));
   EXPECT_EQ(env.wind.turbulence.sigma, Vec3d(1.5, 1.5, 1.5));
@@ -157,6 +217,8 @@ TEST(SitlSetup, EnvironmentOfAScenario) {
   EXPECT_EQ(env.wrenches[0].start, 1.0);
   EXPECT_EQ(env.wrenches[0].end, 1.5);
   EXPECT_EQ(env.wrenches[0].force, Vec3d(0, 5, 0));
+  EXPECT_EQ(env.wrenches[0].force_axes, fullact::sim::Axes::Ned);  // the scenario's `ned`: both
+  EXPECT_EQ(env.wrenches[0].torque_axes, fullact::sim::Axes::Ned);
   ASSERT_EQ(env.failures.size(), 1u);
   EXPECT_EQ(env.failures[0].rotor, 2);
   EXPECT_EQ(env.failures[0].efficiency, 0.25);
@@ -166,12 +228,14 @@ TEST(SitlSetup, EnvironmentOfAScenario) {
 
   // No turbulence: the model's default scale lengths stay.
   Scenario calm;
-  ASSERT_TRUE(environmentOf(calm, 1, env, why)) << why;
+  env = environmentOf(calm, 1);
   EXPECT_EQ(env.wind.turbulence.sigma, Vec3d::Zero());
 
+  // `body`: force and torque both in the body's axes (the model turns them with the vehicle).
   sc.external_forces[0].body_frame = true;
-  EXPECT_FALSE(environmentOf(sc, 1, env, why));
-  EXPECT_NE(why.find("body-frame force"), std::string::npos) << why;
+  env = environmentOf(sc, 1);
+  EXPECT_EQ(env.wrenches[0].force_axes, fullact::sim::Axes::Body);
+  EXPECT_EQ(env.wrenches[0].torque_axes, fullact::sim::Axes::Body);
 }
 
 TEST(SitlSetup, VehicleIsPlacedLaunchedAndStepped) {
@@ -225,10 +289,11 @@ TEST(SitlSetup, RefusalsNameTheStage) {
   std::string why;
   {
     Scenario failing = sc;
+    failing.path = "s.yaml";
     failing.failures = {{7, 1.0, 0.0, 2}};  // the hexarotor has rotors 0..5
     SitlVehicle v;
     EXPECT_FALSE(v.setUp(failing, nullptr, SetupOptions{}, why));
-    EXPECT_EQ(why.rfind("simulation setup: failure 0", 0), 0u) << why;
+    EXPECT_EQ(why, "s.yaml:2: failures[0].rotor: rotor 7, but the airframe has 6 rotors (0 to 5)");
   }
   {
     SitlVehicle v;

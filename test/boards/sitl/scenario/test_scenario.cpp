@@ -1,6 +1,7 @@
 // Scenario loader: every key read back, defaults, every kind of error named with key and line (and
 // the output left untouched), airframe resolution, and the shipped scenario files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -188,11 +189,17 @@ TEST(Scenario, DefaultsOfAnEmptyMapping) {
   ASSERT_TRUE(w.ok) << w.error;
   EXPECT_DOUBLE_EQ(w.sc.waypoints[0].acceptance_m, 0.3);
   EXPECT_DOUBLE_EQ(w.sc.waypoints[0].hold_s, 0);
-  const Parsed wall = parse("walls: [{point: [0, 0, 0], normal: [0, 3, 4]}]");
-  ASSERT_TRUE(wall.ok) << wall.error;
-  EXPECT_NEAR(wall.sc.walls[0].normal[1], 0.6, 1e-15);
-  EXPECT_NEAR(wall.sc.walls[0].normal[2], 0.8, 1e-15);
-  EXPECT_DOUBLE_EQ(wall.sc.walls[0].stiffness_npm, 2000);
+  const Parsed wall = parse("walls: [{point: [0, 0, 0], normal: [0, 3, -4]}]");
+  EXPECT_FALSE(wall.ok);  // walls are vertical: a normal with a down component is refused
+  EXPECT_EQ(wall.error,
+            "t.yaml:1: walls[0].normal: must be horizontal (z = 0): walls are vertical");
+  const Parsed vertical = parse("walls: [{point: [0, 0, 0], normal: [3, 4, 0]}]");
+  ASSERT_TRUE(vertical.ok) << vertical.error;
+  EXPECT_NEAR(vertical.sc.walls[0].normal[0], 0.6, 1e-15);
+  EXPECT_NEAR(vertical.sc.walls[0].normal[1], 0.8, 1e-15);
+  const Parsed wall_default = parse("walls: [{point: [0, 0, 0], normal: [0, 1, 0]}]");
+  ASSERT_TRUE(wall_default.ok) << wall_default.error;
+  EXPECT_DOUBLE_EQ(wall_default.sc.walls[0].stiffness_npm, 2000);
 }
 
 // One malformed file per row: the message must name the key (or YAML problem) and the line, and the
@@ -291,7 +298,7 @@ TEST(Scenario, ErrorsNameKeyAndLine) {
       {"sensor_noise:\n  gyro_dps: -1\n", "sensor_noise.gyro_dps: -1 is out of range", 2},
       {"sensor_noise:\n  gyro: 1\n", "sensor_noise.gyro: unknown key", 2},
       {"variants:\n  - {label: a}\n  - {label: a}\n", "variants[1].label: 'a' used twice", 3},
-      {"variants:\n  - {label: 'a b'}\n", "variants[0].label: 'a b' must be letters", 2},
+      {"variants:\n  - {label: 'a b'}\n", "variants[0].label: 'a b' must be 1 to 64 letters", 2},
       {"variants:\n  - {parameters: {A: 1}}\n", "variants[0].label: missing", 2},
       {"variants:\n  - {label: x, parameters: {bad: 1}}\n",
        "variants[0].parameters.bad: not a parameter name", 2},
@@ -313,6 +320,95 @@ TEST(Scenario, ErrorsNameKeyAndLine) {
   }
 }
 
+// Inputs the loader used to accept silently or report poorly: each is refused with the key and the
+// line, the output untouched, and the message stays short whatever the input's size.
+TEST(Scenario, InputsThatUsedToSlipThrough) {
+  struct Case {
+    std::string text;
+    std::string needle;
+    int line;
+  };
+  const std::string long_name(70'000, 'a');
+  const std::string huge_key(1'000'000, 'k');
+  const Case cases[] = {
+      {"name: x\n---\nname: y\n", "a second YAML document ('---')", 3},
+      {"duration_s: '5'\n", "duration_s: must be a number, got the string '5'", 1},
+      {"duration_s: \"5\"\n", "duration_s: must be a number, got the string '5'", 1},
+      {"seed: '3'\n", "seed: must be a whole number, got the string '3'", 1},
+      {"initial: {in_air: 'true'}\n", "initial.in_air: must be true or false", 1},
+      {"initial: {position: [0, '1', 2]}\n",
+       "initial.position[1]: must be a number, got the string", 1},
+      {"name: \"abc\n", "unterminated quoted string", 1},
+      {"duration_s: 3\ndescription: 'it''s\n\n", "unterminated quoted string", 2},
+      {"name: ../../x\n", "name: '../../x' is not a valid name", 1},
+      {"name: a\xff"
+       "b\n",
+       "name: 'a\\xffb' is not a valid name", 1},
+      {"name: " + long_name + "\n", "name: '" + std::string(64, 'a') + "...' is not a valid name",
+       1},
+      {"duration_s: " + huge_key + "\n",
+       "duration_s: must be a number, got '" + std::string(64, 'k') + "...'", 1},
+      {"? " + huge_key + "\n: 1\n", std::string(64, 'k') + "...: unknown key", 1},
+      {"log_rate_hz: 300\n", "log_rate_hz: 300 Hz does not divide the 1000 Hz simulation rate", 1},
+      {"log_rate_hz: 2000\n", "log_rate_hz: 2000 is out of range (0, 1000]", 1},
+      {"duration_s: 1.0005\n", "duration_s: 1.0005 s is not a whole number of the 1 ms", 1},
+      {"walls: [{point: [0, 0, 0], normal: [1, 0, 0.1]}]\n", "walls[0].normal: must be horizontal",
+       1},
+  };
+  for (const Case& c : cases) {
+    const Parsed p = parse(c.text);
+    const std::string shown = c.text.substr(0, 80);
+    EXPECT_FALSE(p.ok) << shown;
+    EXPECT_LT(p.error.size(), 400u) << shown;
+    EXPECT_NE(p.error.find(c.needle), std::string::npos) << shown << "\nerror: " << p.error;
+    EXPECT_EQ(p.error.rfind("t.yaml:" + std::to_string(c.line) + ":", 0), 0u)
+        << shown << "\nerror: " << p.error;
+    EXPECT_EQ(p.sc.name, "untouched") << shown;
+  }
+  // A quoted string where a string belongs is fine, and a closed quote at the end of the file too.
+  EXPECT_TRUE(parse("name: 'ok'\ndescription: \"a \\\" b\"").ok);
+  EXPECT_TRUE(parse("description: 'it''s'\n").ok);
+  // The last step is logged whatever the rate, and rates that divide 1000 Hz are taken exactly.
+  EXPECT_TRUE(parse("log_rate_hz: 1000\nduration_s: 1.005\n").ok);
+  EXPECT_TRUE(parse("log_rate_hz: 125\n").ok);
+}
+
+// The run's name comes from the file name when `name` is absent: a file name that cannot name an
+// output folder is refused, saying what to do.
+TEST(Scenario, DefaultNameMustBeAValidName) {
+  Scenario sc;
+  std::string err;
+  ScenarioLoadOptions o = noAirframeCheck();
+  EXPECT_FALSE(parseScenario("duration_s: 3\n", "dir/my run.yaml", "", sc, err, o));
+  EXPECT_EQ(err,
+            "dir/my run.yaml: name: the file name 'my run' cannot name the run (1 to 64 letters, "
+            "digits, '_' or '-': it names the output folder): give a `name`");
+  EXPECT_TRUE(parseScenario("name: my_run\n", "dir/my run.yaml", "", sc, err, o)) << err;
+  EXPECT_EQ(sc.name, "my_run");
+}
+
+// Only small regular files are scenario files: a device, a directory or a FIFO is refused at once.
+TEST(Scenario, FilesThatAreNotFilesAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("fullact_scn_nf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "fifo.yaml";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Scenario sc;
+  std::string err;
+  EXPECT_FALSE(loadScenario("/dev/zero", sc, err));
+  EXPECT_EQ(err, "/dev/zero: is not a regular file (a device, FIFO or socket)");
+  EXPECT_FALSE(loadScenario(dir.string(), sc, err));
+  EXPECT_EQ(err, dir.string() + ": is a directory, not a file");
+  EXPECT_FALSE(loadScenario(fifo.string(), sc, err));
+  EXPECT_EQ(err, fifo.string() + ": is not a regular file (a device, FIFO or socket)");
+  // An airframe that is a directory is named as one (it used to read as "not found").
+  ScenarioLoadOptions o;
+  EXPECT_FALSE(parseScenario("airframe: " + dir.string() + "\n", "t.yaml", "", sc, err, o));
+  EXPECT_EQ(err, "t.yaml:1: airframe: '" + dir.string() + "' is a directory");
+  fs::remove_all(dir);
+}
+
 TEST(Scenario, ParameterCheckerRejectsWithLine) {
   ScenarioLoadOptions o = noAirframeCheck();
   o.check_parameter = tableCheck;
@@ -325,8 +421,10 @@ TEST(Scenario, ParameterCheckerRejectsWithLine) {
       << p.error;
   p = parse("parameter_changes:\n  - {time_s: 1, name: FA_ATT_MODE, value: 1.5}\n", o);
   EXPECT_FALSE(p.ok);
-  EXPECT_NE(p.error.find("t.yaml:2: parameter_changes[0].name: FA_ATT_MODE must be a whole number"),
-            std::string::npos)
+  // A bad value is named as the value, not the name.
+  EXPECT_NE(
+      p.error.find("t.yaml:2: parameter_changes[0].value: FA_ATT_MODE must be a whole number"),
+      std::string::npos)
       << p.error;
   p = parse("variants:\n  - label: v\n    parameters:\n      FA_THR_MODE: 7\n", o);
   EXPECT_FALSE(p.ok);
@@ -368,7 +466,8 @@ TEST(Scenario, AirframeResolution) {
   EXPECT_EQ(sc.name, "kept");
 
   EXPECT_FALSE(loadScenario((dir / "none.yaml").string(), sc, err));
-  EXPECT_NE(err.find("none.yaml: cannot read scenario file"), std::string::npos) << err;
+  EXPECT_NE(err.find("none.yaml: cannot open: No such file or directory"), std::string::npos)
+      << err;
   fs::remove_all(dir);
 }
 

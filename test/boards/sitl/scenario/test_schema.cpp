@@ -31,13 +31,20 @@ std::string number(double v) {
   return os.str();
 }
 
+// A wall's normal must also be horizontal (walls are vertical; its range text says so).
+bool horizontal(const std::string& path) { return path == "walls[].normal"; }
+
+std::string vec3(const std::string& path, const std::string& v) {
+  return "[" + v + ", " + v + ", " + (horizontal(path) ? "0" : v) + "]";
+}
+
 // A value inside the key's range, for the required keys of the documents built below.
 std::string validValue(const ScenarioKey& k) {
   const std::string v = number(k.lo_open ? k.hi : k.lo);
   switch (k.type) {
     case T::Number:
     case T::Integer: return v;
-    case T::Vec3: return "[" + number(k.hi) + ", " + number(k.hi) + ", " + number(k.hi) + "]";
+    case T::Vec3: return vec3(k.path, number(k.hi));
     case T::String: return "FA_ATT_MODE";  // a parameter name and a label
     case T::Waypoint: return "[0, 0, 0, 0]";
     case T::List: return "[]";
@@ -233,7 +240,7 @@ TEST(ScenarioSchema, TheLoaderChecksTheTableRanges) {
       }
       const std::string value = number(v);
       if (k.type == T::Vec3) {
-        return documentWith(path, "[" + value + ", " + value + ", " + value + "]");
+        return documentWith(path, vec3(path, value));
       }
       if (k.type == T::ParamMap) {
         return documentWith(path, "{FA_ATT_MODE: " + value + "}");

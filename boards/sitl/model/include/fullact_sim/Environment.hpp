@@ -109,17 +109,29 @@ struct Wall {
 
 // Flat ground at z = height (NED, so the free side is z < height). The vehicle rests on it when the
 // net force presses it down and lifts off when the force pulls it up (see docs/sitl_model.md).
+// Impacts a multirotor does not survive are crashes (Simulator::impact()): a touchdown faster than
+// `crash_speed`, or a tilt beyond `crash_tilt` with the centre of mass within `crash_clearance` of
+// the ground (upside down, props first).
 struct Ground {
   bool enabled{true};
-  double height{0.0};  // m, NED z of the ground plane
+  double height{0.0};       // m, NED z of the ground plane
+  double crash_speed{3.0};  // m/s, vertical, at touchdown (a free fall from about 0.46 m)
+  double crash_tilt{1.5707963267948966};  // rad, 90 deg
+  double crash_clearance{0.3};            // m, about a propeller's reach below the arms
 };
 
-// External wrench applied for start <= t < end: force at the centre of mass in NED, torque in body.
+// The axes a vector is given in: NED, or the body's FRD axes (turning with the vehicle).
+enum class Axes : uint8_t { Ned, Body };
+
+// External wrench applied for start <= t < end: force at the centre of mass and torque, each in its
+// axes (by default force in NED, torque in body).
 struct WrenchInjection {
   double start{0.0};
   double end{0.0};
-  Vec3d force{0.0, 0.0, 0.0};   // N, NED
-  Vec3d torque{0.0, 0.0, 0.0};  // N m, body FRD
+  Vec3d force{0.0, 0.0, 0.0};   // N
+  Vec3d torque{0.0, 0.0, 0.0};  // N m
+  Axes force_axes{Axes::Ned};
+  Axes torque_axes{Axes::Body};
 };
 
 // From `time` on, rotor `rotor` produces `efficiency` times its thrust and drag torque (0 =

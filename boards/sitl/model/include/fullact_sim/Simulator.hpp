@@ -44,6 +44,15 @@ struct Forces {
   Vec3d wind{0.0, 0.0, 0.0};                  // m/s, NED air velocity at the vehicle
 };
 
+// The first crash of the flight (Ground's limits): when, and how the vehicle met the ground.
+struct Impact {
+  bool crashed{false};
+  double time{0.0};            // s
+  double vertical_speed{0.0};  // m/s, down positive, at that instant
+  double tilt{0.0};            // rad, angle of the body's down axis from NED down
+  double height{0.0};          // m, of the centre of mass above the ground
+};
+
 // Wall contact at one instant (the sum over walls; `wall` is the first wall touched, -1 for none).
 struct ContactInfo {
   bool in_contact{false};
@@ -71,6 +80,10 @@ class Simulator {
   [[nodiscard]] static bool checkSetup(const VehicleDesc& vehicle,
                                        const EnvironmentDesc& environment, double dt,
                                        std::string& why);
+  // The stiffest and the most damped wall the explicit integration keeps stable for `vehicle` (a
+  // valid one) at the step `dt`: checkSetup refuses walls beyond them.
+  static double maxWallStiffness(const VehicleDesc& vehicle, double dt);
+  static double maxWallDamping(const VehicleDesc& vehicle, double dt);
 
   // Advances one time step with rotor commands u_i held: [0, 1] for normal rotors ([-1, 1]
   // bidirectional), values beyond are clamped, non-finite values and exact zero stop the rotor.
@@ -99,6 +112,9 @@ class Simulator {
 
   bool landed() const { return landed_; }
   double touchdownSpeed() const { return touchdown_speed_; }  // m/s, vertical, of the last landing
+  // The first impact beyond Ground's crash limits, if any (the dynamics go on unchanged: what a
+  // crash ends is the front end's decision).
+  const Impact& impact() const { return impact_; }
   // Forces and contact at the start of the last step (zero before the first step).
   const Forces& forces() const { return forces_; }
   const ContactInfo& contact() const { return contact_; }
@@ -121,16 +137,24 @@ class Simulator {
     Vec3d force{0.0, 0.0, 0.0};
     Vec3d torque{0.0, 0.0, 0.0};
   };
+  // The external wrench of a step by axes: body parts turn with the attitude of each RK4 stage.
+  struct ExternalWrench {
+    Vec3d force_ned{0.0, 0.0, 0.0};
+    Vec3d force_body{0.0, 0.0, 0.0};
+    Vec3d torque_ned{0.0, 0.0, 0.0};
+    Vec3d torque_body{0.0, 0.0, 0.0};
+  };
 
   // Builds from a setup checkSetup accepted (or the empty default one).
   Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environment, double dt);
 
   BodyWrench rotorWrench(const std::array<double, kMaxRotors>& w) const;
-  Deriv derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind, const Vec3d& ext_f,
-                   const Vec3d& ext_t, Forces* forces, ContactInfo* contact) const;
+  Deriv derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind,
+                   const ExternalWrench& ext, Forces* forces, ContactInfo* contact) const;
   void wallContact(const State& s, const Eigen::Matrix3d& r, Vec3d* force, Vec3d* torque,
                    ContactInfo* contact) const;
-  void externalWrench(double t, Vec3d* force, Vec3d* torque) const;
+  ExternalWrench externalWrench(double t) const;
+  void checkImpact();
   void updateFailures(double t);
   bool onGround(const State& s) const;
   void land();
@@ -157,6 +181,7 @@ class Simulator {
   GaussianRng noise_rng_;
   bool landed_{false};
   double touchdown_speed_{0.0};
+  Impact impact_;
   Forces forces_;
   ContactInfo contact_;
 };
