@@ -1,7 +1,12 @@
 // Real-time factor of the SITL: simulated seconds per wall-clock second for the paper hexarotor at
-// 1 kHz, model and the whole controller included (the runner as fullact_sitl flies it, without
-// writing files).
+// 1 kHz, model and the whole controller included, the runner as fullact_sitl flies it: without
+// files, and with the files fullact_sitl writes by default (flight.csv and flight.ulg at 100 Hz,
+// summary.json) into a temporary folder.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
 
 #include "SitlRunner.hpp"
 
@@ -9,7 +14,7 @@ using namespace fullact::sitl;
 
 namespace {
 
-void BM_SitlRealTimeFactor(benchmark::State& state) {
+void run(benchmark::State& state, bool files) {
   Scenario sc;
   std::string error;
   const std::string path = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" +
@@ -20,26 +25,41 @@ void BM_SitlRealTimeFactor(benchmark::State& state) {
   }
   RunOptions opt;
   opt.overrides = {{"FA_ATT_MODE", static_cast<double>(state.range(1))}};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("fullact_bench_sitl_" + std::to_string(::getpid()));
+  if (files) {
+    opt.out_dir = dir.string();
+  }
   double simulated = 0.0;
   for (auto _ : state) {
     const RunResult r = runScenario(sc, nullptr, opt);
     if (!r.ok) {
       state.SkipWithError(r.error.c_str());
-      return;
+      break;
     }
     simulated += r.summary.simTimeS();
   }
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
   // Counter divided by the measured (CPU) time: simulated seconds per second of computation.
   state.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.SetLabel(std::string(state.range(0) == 0 ? "paper_waypoints" : "zero_tilt_gusts") +
-                 " FA_ATT_MODE=" + std::to_string(state.range(1)));
+                 " FA_ATT_MODE=" + std::to_string(state.range(1)) + (files ? " with files" : ""));
 }
+
+void BM_SitlRealTimeFactor(benchmark::State& state) { run(state, false); }
+void BM_SitlRealTimeFactorWithFiles(benchmark::State& state) { run(state, true); }
 
 }  // namespace
 
 BENCHMARK(BM_SitlRealTimeFactor)
     ->Args({0, 0})
     ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SitlRealTimeFactorWithFiles)
+    ->Args({0, 0})
     ->Args({0, 2})
     ->Args({1, 2})
     ->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <cfloat>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 
 namespace fullact::sitl {
@@ -109,30 +110,35 @@ const std::vector<Column>& columns() {
   return cols;
 }
 
+// The longest text of one number (a double's shortest form has at most 24 characters).
+constexpr size_t kMaxNumberChars = 32;
+
 // The shortest text that reads back to the same value (std::to_chars), so the same numbers always
-// give the same bytes; NaN's sign and zero's sign are dropped.
-void appendNumber(std::string& out, double v, ColKind kind) {
+// give the same bytes; NaN's sign and zero's sign are dropped. Writes at `at` (room for
+// kMaxNumberChars) and returns the end.
+char* putNumber(char* at, double v, ColKind kind) {
+  char* const end = at + kMaxNumberChars;
   if (std::isnan(v)) {
-    out += "nan";
-    return;
+    std::memcpy(at, "nan", 3);
+    return at + 3;
   }
   if (std::isinf(v)) {
-    out += v > 0 ? "inf" : "-inf";
-    return;
+    std::memcpy(at, v > 0 ? "inf" : "-inf", v > 0 ? 3 : 4);
+    return at + (v > 0 ? 3 : 4);
   }
-  char buf[40];
-  char* const end = buf + sizeof buf;
-  std::to_chars_result r{buf, std::errc()};
   if (v == 0.0) {
-    *r.ptr++ = '0';
-  } else if (kind == ColKind::Int && std::fabs(v) < 9.0e18) {
-    r = std::to_chars(buf, end, static_cast<int64_t>(v));
-  } else if (kind == ColKind::Float && std::fabs(v) <= static_cast<double>(FLT_MAX)) {
-    r = std::to_chars(buf, end, static_cast<float>(v));
-  } else {
-    r = std::to_chars(buf, end, v);
+    *at = '0';
+    return at + 1;
   }
-  out.append(buf, static_cast<size_t>(r.ptr - buf));
+  if ((kind == ColKind::Int && std::fabs(v) < 9.0e18) ||
+      (std::fabs(v) < 1e5 && v == std::trunc(v))) {
+    // Whole numbers below 1e5 are their digits in the shortest form too, and cheaper this way.
+    return std::to_chars(at, end, static_cast<int64_t>(v)).ptr;
+  }
+  if (kind == ColKind::Float && std::fabs(v) <= static_cast<double>(FLT_MAX)) {
+    return std::to_chars(at, end, static_cast<float>(v)).ptr;
+  }
+  return std::to_chars(at, end, v).ptr;
 }
 
 UlogField f32(const char* name, int n = 0) { return {UlogType::Float, name, n}; }
@@ -185,14 +191,21 @@ std::string FlightLog::csvRow(const LogSample& sample) {
 
 void FlightLog::appendCsvRow(const LogSample& sample, std::string& out) {
   const Euler e = eulerZYX(sample.q);
-  bool first = true;
-  for (const Column& c : columns()) {
-    if (!first) {
-      out += ',';
+  const std::vector<Column>& cols = columns();
+  // Numbers go to a buffer appended when nearly full (once per row for today's columns).
+  char buf[2048];
+  char* at = buf;
+  for (size_t i = 0; i < cols.size(); ++i) {
+    if (static_cast<size_t>(buf + sizeof buf - at) < kMaxNumberChars + 1) {
+      out.append(buf, static_cast<size_t>(at - buf));
+      at = buf;
     }
-    first = false;
-    appendNumber(out, c.get(sample, e), c.kind);
+    if (i > 0) {
+      *at++ = ',';
+    }
+    at = putNumber(at, cols[i].get(sample, e), cols[i].kind);
   }
+  out.append(buf, static_cast<size_t>(at - buf));
 }
 
 bool FlightLog::open(const FlightLogOptions& options, std::string& error) {

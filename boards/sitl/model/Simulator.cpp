@@ -37,6 +37,18 @@ double yawOf(const Quatd& q) {
                     1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
+// The rotation of q / |q| without the square root: the RK4 stages carry quaternions that are
+// slightly off unit length, and R(q / |q|) = I + (2 / |q|^2) (w [v]x + [v]x^2) for q = (w, v).
+Mat3d rotationOf(const Quatd& q) {
+  const double s = 2.0 / q.squaredNorm();
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  Mat3d r;
+  r << 1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),  //
+      s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x),   //
+      s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y);
+  return r;
+}
+
 State addScaled(const State& s, double h, const Vec3d& dp, const Vec3d& dv,
                 const Eigen::Vector4d& dq, const Vec3d& dw) {
   State r;
@@ -188,6 +200,7 @@ Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environm
     decay_down_full_[i] = std::exp(-dt_ / r.tau_down);
     decay_down_half_[i] = std::exp(-0.5 * dt_ / r.tau_down);
     eff_[i] = 1.0;
+    rotor_moment_[i] = r.position.cross(r.axis) - r.km * r.axis;
   }
   inertia_inv_ = vehicle_.inertia.inverse();
   inv_mass_ = 1.0 / vehicle_.mass;
@@ -247,6 +260,7 @@ Simulator::ExternalWrench Simulator::externalWrench(double t) const {
     if (t >= w.start && t < w.end) {
       (w.force_axes == Axes::Body ? e.force_body : e.force_ned) += w.force;
       (w.torque_axes == Axes::Body ? e.torque_body : e.torque_ned) += w.torque;
+      e.rotated = e.rotated || w.force_axes == Axes::Body || w.torque_axes == Axes::Ned;
     }
   }
   return e;
@@ -258,7 +272,7 @@ Simulator::BodyWrench Simulator::rotorWrench(const std::array<double, kMaxRotors
     const RotorDesc& r = vehicle_.rotors[i];
     const double thrust = eff_[i] * r.kf * w[i] * std::fabs(w[i]);
     out.force += thrust * r.axis;
-    out.torque += thrust * (r.position.cross(r.axis) - r.km * r.axis);
+    out.torque += thrust * rotor_moment_[i];
   }
   return out;
 }
@@ -310,15 +324,16 @@ void Simulator::wallContact(const State& s, const Mat3d& rot, Vec3d* force, Vec3
 Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors, const Vec3d& wind,
                                        const ExternalWrench& ext, Forces* forces,
                                        ContactInfo* contact) const {
-  // RK4 stages carry a slightly non-unit quaternion; the rotation uses its normalised value.
-  const Mat3d rot = s.attitude.normalized().toRotationMatrix();
+  // RK4 stages carry a slightly non-unit quaternion; the rotation is that of its normalised value.
+  const Mat3d rot = rotationOf(s.attitude);
   const Vec3d drag_f = -vehicle_.drag_linear * (s.velocity - wind);
   const Vec3d drag_t = -vehicle_.drag_angular * s.rates;
   Vec3d contact_f;
   Vec3d contact_t;
   wallContact(s, rot, &contact_f, &contact_t, contact);
-  const Vec3d ext_f = ext.force_ned + rot * ext.force_body;
-  const Vec3d ext_t = ext.torque_body + rot.transpose() * ext.torque_ned;
+  const Vec3d ext_f = ext.rotated ? Vec3d(ext.force_ned + rot * ext.force_body) : ext.force_ned;
+  const Vec3d ext_t =
+      ext.rotated ? Vec3d(ext.torque_body + rot.transpose() * ext.torque_ned) : ext.torque_body;
   const Vec3d force = rot * rotors.force + drag_f + contact_f + ext_f;
   const Vec3d torque = rotors.torque + drag_t + contact_t + ext_t;
   Deriv d;

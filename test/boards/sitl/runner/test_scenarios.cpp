@@ -307,6 +307,16 @@ TEST(SitlDeterminism, SameSeedSameBytesOtherSeedOtherBytes) {
     EXPECT_EQ(a, readFile((dir / "b" / file).string())) << file;
     EXPECT_NE(a, readFile((dir / "c" / file).string())) << file;
   }
+  // summary.json too, but for the wall-clock time.
+  auto summary = [&](const char* sub) {
+    std::string s = readFile((dir / sub / "summary.json").string());
+    const size_t at = s.find("\"wall_time_s\"");
+    const size_t end = s.find('\n', at);
+    EXPECT_NE(at, std::string::npos);
+    return s.erase(at, end - at);
+  };
+  EXPECT_EQ(summary("a"), summary("b"));
+  EXPECT_NE(summary("a"), summary("c"));
 }
 
 TEST(SitlCommandLine, RejectsBadInputBeforeFlying) {

@@ -143,6 +143,7 @@ class Simulator {
     Vec3d force_body{0.0, 0.0, 0.0};
     Vec3d torque_ned{0.0, 0.0, 0.0};
     Vec3d torque_body{0.0, 0.0, 0.0};
+    bool rotated{false};  // some part must be turned (a body force or a NED torque)
   };
 
   // Builds from a setup checkSetup accepted (or the empty default one).
@@ -167,6 +168,7 @@ class Simulator {
   State state_;
   std::array<double, kMaxRotors> w_{};
   std::array<double, kMaxRotors> eff_{};
+  std::array<Vec3d, kMaxRotors> rotor_moment_{};  // N m per N of thrust: p x a - km a
   // exp(-dt/tau) and exp(-dt/(2 tau)) per rotor for tau_up and tau_down: exact motor response.
   std::array<double, kMaxRotors> decay_up_full_{};
   std::array<double, kMaxRotors> decay_up_half_{};
