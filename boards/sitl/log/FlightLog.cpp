@@ -189,9 +189,14 @@ std::string FlightLog::csvRow(const LogSample& sample) {
   return row;
 }
 
-void FlightLog::appendCsvRow(const LogSample& sample, std::string& out) {
+void FlightLog::appendCsvRow(const LogSample& sample, std::string& out,
+                             std::vector<CsvCell>* cells) {
   const Euler e = eulerZYX(sample.q);
   const std::vector<Column>& cols = columns();
+  if (cells != nullptr) {
+    cells->resize(cols.size());
+  }
+  static_assert(sizeof(CsvCell::text) >= kMaxNumberChars - 1, "a cell holds any number's text");
   // Numbers go to a buffer appended when nearly full (once per row for today's columns).
   char buf[2048];
   char* at = buf;
@@ -203,7 +208,26 @@ void FlightLog::appendCsvRow(const LogSample& sample, std::string& out) {
     if (i > 0) {
       *at++ = ',';
     }
-    at = putNumber(at, cols[i].get(sample, e), cols[i].kind);
+    const double v = cols[i].get(sample, e);
+    if (cells == nullptr) {
+      at = putNumber(at, v, cols[i].kind);
+      continue;
+    }
+    // About half the values repeat the row before (flags, set points, modes): copied, not
+    // formatted.
+    CsvCell& cell = (*cells)[i];
+    uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (cell.size == 0 || cell.bits != bits) {
+      char* const end = putNumber(at, v, cols[i].kind);
+      cell.bits = bits;
+      cell.size = static_cast<uint8_t>(end - at);
+      std::memcpy(cell.text, at, cell.size);
+      at = end;
+    } else {
+      std::memcpy(at, cell.text, cell.size);
+      at += cell.size;
+    }
   }
   out.append(buf, static_cast<size_t>(at - buf));
 }
@@ -214,6 +238,7 @@ bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
     return false;
   }
   samples_ = 0;
+  csv_cells_.clear();
   last_time_us_ = 0;
   has_csv_ = !options.csv_path.empty();
   bool ok = true;
@@ -416,7 +441,7 @@ bool FlightLog::write(const LogSample& sample, std::string& error) {
   }
   if (has_csv_) {
     line_.clear();
-    appendCsvRow(sample, line_);
+    appendCsvRow(sample, line_, &csv_cells_);
     line_ += '\n';
     if (!csv_.write(line_, error)) {
       return false;

@@ -10,6 +10,7 @@
 // to their names, and a log abandoned (or destroyed) before close() leaves no file behind.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -66,8 +67,15 @@ class FlightLog {
   static std::vector<std::string> csvColumns();
   // The CSV row of a sample, without the line end (exposed for tests and the runner's own use).
   static std::string csvRow(const LogSample& sample);
-  // The same, appended to `out`.
-  static void appendCsvRow(const LogSample& sample, std::string& out);
+  // The same, appended to `out`. With `cells` (one per column, kept from row to row), a value
+  // equal to the column's previous one reuses its text: the same bytes, without formatting.
+  struct CsvCell {
+    uint64_t bits{0};  // the value's bit pattern
+    uint8_t size{0};   // 0: nothing kept yet
+    char text[31]{};
+  };
+  static void appendCsvRow(const LogSample& sample, std::string& out,
+                           std::vector<CsvCell>* cells = nullptr);
 
  private:
   struct Topics;
@@ -81,6 +89,7 @@ class FlightLog {
   std::unique_ptr<Topics> topics_;
   UlogRow row_;       // reused for every topic and sample
   std::string line_;  // reused for every CSV row
+  std::vector<CsvCell> csv_cells_;
   bool open_{false};
   bool has_csv_{false};
   size_t samples_{0};

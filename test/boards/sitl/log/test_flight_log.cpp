@@ -143,6 +143,36 @@ TEST(FlightLog, UlogMatchesCsvThroughIndependentReader) {
   EXPECT_EQ(f.strings[1].level, '5');
 }
 
+// The file reuses a column's text while its value repeats: every row must still be the row of its
+// own sample, through values that repeat, change sign of zero or of NaN, and come back.
+TEST(FlightLog, RepeatedValuesGiveTheSameTextAsFreshRows) {
+  const std::string dir = log_test::tempDir("csv_cells");
+  FlightLogOptions o;
+  o.csv_path = dir + "/log.csv";
+  std::string err;
+  FlightLog log;
+  ASSERT_TRUE(log.open(o, err)) << err;
+  const double values[] = {0.0, -0.0, 1.5, 1.5, std::nan(""), -std::nan(""), 1.5, 1e300, 3.0};
+  std::string expected;
+  for (const std::string& name : FlightLog::csvColumns()) {
+    expected += (expected.empty() ? "" : ",") + name;
+  }
+  expected += "\n";
+  std::mt19937 rng(7);
+  for (int i = 0; i < 400; ++i) {
+    LogSample s = synthetic(i / 3);  // each sample three times: whole rows repeat too
+    s.time_us = static_cast<uint64_t>(i) * 1000u;
+    s.velocity[1] = values[rng() % 9];
+    s.tilt = values[rng() % 9];
+    s.thrust_sp_body[2] = values[rng() % 9];
+    s.waypoint_index = static_cast<int>(rng() % 3) - 1;
+    ASSERT_TRUE(log.write(s, err)) << err;
+    expected += FlightLog::csvRow(s) + "\n";
+  }
+  ASSERT_TRUE(log.close(err)) << err;
+  EXPECT_EQ(log_test::readText(o.csv_path), expected);
+}
+
 TEST(FlightLog, SameSamplesGiveByteIdenticalFiles) {
   const std::string a = log_test::tempDir("det_a");
   const std::string b = log_test::tempDir("det_b");
