@@ -2,13 +2,14 @@ MAKEFLAGS += --no-print-directory
 # FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
 # `make test` runs every test (release build with gcc, then an ASan/UBSan build with clang, so both
 # compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources,
-# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys).
+# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys),
+# `make fuzz` runs every fuzz harness for FUZZ_SECONDS each (make test runs them 30 s each).
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
 CMAKE_GEN ?= -G "Unix Makefiles"
 
-.PHONY: all deps configure build test test-release test-asan bench sitl eval docs format clean
+.PHONY: all deps configure build test test-release test-asan fuzz bench sitl eval docs format clean
 
 all: build
 
@@ -36,6 +37,12 @@ test-asan: deps $(ASAN)/CMakeCache.txt
 	  ctest --output-on-failure -j$(JOBS) -LE no_sanitize
 
 test: test-release test-asan
+
+FUZZ_SECONDS ?= 600
+fuzz: deps $(ASAN)/CMakeCache.txt
+	@cmake --build $(ASAN) -j$(JOBS)
+	@cd $(ASAN) && FULLACT_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --output-on-failure -j$(JOBS) -L '^fuzz$$' \
+	  --timeout $$(( $(FUZZ_SECONDS) + 300 ))
 
 bench: build
 	@for b in $(BUILD)/test/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2 || exit 1; done

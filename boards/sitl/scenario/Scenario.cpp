@@ -1,5 +1,6 @@
 #include "scenario/Scenario.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -718,6 +719,25 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
   return true;
 }
 
+// Where each document of a YAML text starts, for at most two documents. yaml-cpp's LoadAll never
+// returns on a stray token it cannot place (a ',' at the top: each call yields an empty document
+// without consuming it), so the documents are walked with a bounded count instead.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 bool parseScenario(const std::string& yaml_text, const std::string& file_label,
@@ -726,16 +746,26 @@ bool parseScenario(const std::string& yaml_text, const std::string& file_label,
   Reader r(file_label);
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
-    if (docs.size() > 1) {
-      r.failLine(Reader::lineOf(docs[1]), "",
+    std::istringstream in(yaml_text);
+    YAML::Parser parser(in);
+    DocumentStarts docs;
+    for (int i = 0; i < 2 && parser.HandleNextDocument(docs); ++i) {
+    }
+    if (docs.starts.size() > 1) {
+      const YAML::Mark& m = docs.starts[1];
+      if (m.pos == docs.starts[0].pos) {
+        const size_t at = static_cast<size_t>(std::max(m.pos, 0));
+        error = file_label + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
+                ": YAML syntax error: unexpected '" +
+                echo(yaml_text.substr(std::min(at, yaml_text.size()), 1), 4) + "'";
+        return false;
+      }
+      r.failLine(m.line + 1, "",
                  "a second YAML document ('---'): a scenario file holds one scenario");
       error = r.error();
       return false;
     }
-    if (!docs.empty()) {
-      root = docs.front();
-    }
+    root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     error = file_label + ":" + std::to_string(e.mark.line + 1) + ":" +
             std::to_string(e.mark.column + 1) + ": YAML syntax error: " + echo(e.msg, 200);

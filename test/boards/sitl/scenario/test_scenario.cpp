@@ -331,7 +331,11 @@ TEST(Scenario, InputsThatUsedToSlipThrough) {
   const std::string long_name(70'000, 'a');
   const std::string huge_key(1'000'000, 'k');
   const Case cases[] = {
-      {"name: x\n---\nname: y\n", "a second YAML document ('---')", 3},
+      {"name: x\n---\nname: y\n", "a second YAML document ('---')", 2},  // at the '---'
+      {"name: x\n---\n", "a second YAML document ('---')", 2},
+      // Found by fuzz_scenario: yaml-cpp's LoadAll looped forever on a stray ',' at the top.
+      {",darUE:\n", "YAML syntax error: unexpected ','", 1},
+      {",\n", "YAML syntax error: unexpected ','", 1},
       {"duration_s: '5'\n", "duration_s: must be a number, got the string '5'", 1},
       {"duration_s: \"5\"\n", "duration_s: must be a number, got the string '5'", 1},
       {"seed: '3'\n", "seed: must be a whole number, got the string '3'", 1},

@@ -1,0 +1,3 @@
+failures:
+  - rotor: 40
+    time_s: 1

@@ -1,0 +1,2 @@
+duration_s: 5
+log_rate_hz: 3

@@ -1,0 +1,2 @@
+name: a
+duration_s: '5'

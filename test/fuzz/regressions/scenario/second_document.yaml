@@ -1,0 +1,4 @@
+name: a
+duration_s: 5
+---
+name: b
