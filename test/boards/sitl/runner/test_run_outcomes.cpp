@@ -279,12 +279,11 @@ TEST(RunOutcome, ExternalWrenchFramesBothApply) {
 // An underactuated quad flies full-tilt whatever FA_ATT_MODE says: the summary reports both.
 TEST(RunOutcome, SummaryReportsTheStrategyFlown) {
   const fs::path dir = freshDir("flown");
-  const Flight f =
-      fly(scenario("name: quad\nduration_s: 1\n"
-                   "airframe: ../../airframes/quad_x.params\n"
-                   "initial: {position: [0, 0, -5], in_air: true}\n"
-                   "parameters: {FA_ATT_MODE: 2}\n"),
-          dir.string());
+  const Flight f = fly(scenario("name: quad\nduration_s: 1\n"
+                                "airframe: ../../airframes/quad_x.params\n"
+                                "initial: {position: [0, 0, -5], in_air: true}\n"
+                                "parameters: {FA_ATT_MODE: 2}\n"),
+                       dir.string());
   ASSERT_TRUE(f.result.ok) << f.result.error;
   EXPECT_EQ(f.result.summary.attitudeStrategiesFlown(), std::vector<int>{0});
   // summary.json says both: the strategy asked for (FA_ATT_MODE, zero-tilt) and the one the
@@ -294,9 +293,9 @@ TEST(RunOutcome, SummaryReportsTheStrategyFlown) {
   EXPECT_EQ(j["att_modes_flown"], nlohmann::json::array({0}));
   // A fully actuated vehicle flies what it is asked.
   const fs::path hexa = freshDir("flown_hexa");
-  const Flight g = fly(scenario("name: hexa\nduration_s: 1\n" + kHexaInAir +
-                                "parameters: {FA_ATT_MODE: 2}\n"),
-                       hexa.string());
+  const Flight g =
+      fly(scenario("name: hexa\nduration_s: 1\n" + kHexaInAir + "parameters: {FA_ATT_MODE: 2}\n"),
+          hexa.string());
   ASSERT_TRUE(g.result.ok) << g.result.error;
   EXPECT_EQ(summaryOf(hexa)["FA_ATT_MODE"], 2);
   EXPECT_EQ(summaryOf(hexa)["att_modes_flown"], nlohmann::json::array({2}));
