@@ -2,7 +2,8 @@ MAKEFLAGS += --no-print-directory
 # FullAct front door. `make sitl` flies the paper's scenario once per attitude strategy,
 # `make test` runs every test (release build with gcc, then an ASan/UBSan build with clang, so both
 # compilers build everything), `make bench` the benchmarks, `make format` formats the C++ sources,
-# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys).
+# `make docs` regenerates the generated references (docs/parameters.md, docs/scenarios.md's keys),
+# `make fuzz` runs every fuzz harness for FUZZ_SECONDS each (make test runs them 30 s each).
 # `make firmware` builds the Cortex-M4F image (build/firmware) and runs it under QEMU; `make
 # firmware-bench` prints its cost figures (instructions from QEMU -icount, not cycles).
 JOBS      ?= 2
@@ -10,7 +11,7 @@ BUILD     ?= build/release
 ASAN      ?= build/asan
 CMAKE_GEN ?= -G "Unix Makefiles"
 
-.PHONY: all deps configure build test test-release test-asan bench sitl eval docs format clean \
+.PHONY: all deps configure build test test-release test-asan fuzz bench sitl eval docs format clean \
         firmware firmware-build firmware-bench
 
 all: build
@@ -61,6 +62,11 @@ firmware-bench: firmware-build build
 	  --out out/firmware/run --record out/firmware/flight.rep >/dev/null
 	@python3 boards/qemu/mps2-an386/firmware_bench.py $(FW_IMAGE) \
 	  $(FIRMWARE)/boards/qemu/mps2-an386/fullact_firmware.map out/firmware/flight.rep
+FUZZ_SECONDS ?= 600
+fuzz: deps $(ASAN)/CMakeCache.txt
+	@cmake --build $(ASAN) -j$(JOBS)
+	@cd $(ASAN) && FULLACT_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --output-on-failure -j$(JOBS) -L '^fuzz$$' \
+	  --timeout $$(( $(FUZZ_SECONDS) + 300 ))
 
 bench: build
 	@for b in $(BUILD)/test/bench/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2 || exit 1; done

@@ -4,6 +4,11 @@
 
 namespace fullact {
 
+bool ActuatorEffectivenessRotors::isGeometryParameter(ParamId id) {
+  const char* name = paramMeta(id).name;
+  return std::strncmp(name, "CA_ROTOR", 8) == 0 || std::strcmp(name, "CA_R_REV") == 0;
+}
+
 uint32_t ActuatorEffectivenessRotors::geometryGeneration(const ParameterStore& store) {
   // The sum of the change counters of every geometry parameter (CA_ROTOR_COUNT, CA_R_REV and the
   // consecutive CA_ROTORn_* rows) changes whenever one of them does.

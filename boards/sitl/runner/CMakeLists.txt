@@ -7,7 +7,8 @@ add_library(fullact_sitl_runner STATIC
   SampleBuilder.cpp
   RunWriter.cpp
   SitlRunner.cpp
-  ReplayRecorder.cpp)
+  ReplayRecorder.cpp
+  StopSignal.cpp)
 target_include_directories(fullact_sitl_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fullact_sitl_runner PUBLIC fullact::fullact fullact_sim fullact_sitl_log
                       fullact_sitl_scenario fullact_board_common fullact_replay)

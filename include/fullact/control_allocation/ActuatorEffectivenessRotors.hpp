@@ -30,6 +30,8 @@ class ActuatorEffectivenessRotors {
 
   // True when a geometry parameter (CA_ROTOR*, CA_R_REV) changed since the last load.
   bool geometryChanged(const ParameterStore& store) const;
+  // Whether `id` is one of those geometry parameters (applied by load() only, so never in flight).
+  static bool isGeometryParameter(ParamId id);
 
   // Rotor failures in flight (bit i: CA_ROTORi failed; see Effectiveness::setFailedRotors). The
   // effectiveness changes at once; the table is rebuilt by step(). Refused (a bit past the rotor

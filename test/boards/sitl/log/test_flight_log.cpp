@@ -143,6 +143,36 @@ TEST(FlightLog, UlogMatchesCsvThroughIndependentReader) {
   EXPECT_EQ(f.strings[1].level, '5');
 }
 
+// The file reuses a column's text while its value repeats: every row must still be the row of its
+// own sample, through values that repeat, change sign of zero or of NaN, and come back.
+TEST(FlightLog, RepeatedValuesGiveTheSameTextAsFreshRows) {
+  const std::string dir = log_test::tempDir("csv_cells");
+  FlightLogOptions o;
+  o.csv_path = dir + "/log.csv";
+  std::string err;
+  FlightLog log;
+  ASSERT_TRUE(log.open(o, err)) << err;
+  const double values[] = {0.0, -0.0, 1.5, 1.5, std::nan(""), -std::nan(""), 1.5, 1e300, 3.0};
+  std::string expected;
+  for (const std::string& name : FlightLog::csvColumns()) {
+    expected += (expected.empty() ? "" : ",") + name;
+  }
+  expected += "\n";
+  std::mt19937 rng(7);
+  for (int i = 0; i < 400; ++i) {
+    LogSample s = synthetic(i / 3);  // each sample three times: whole rows repeat too
+    s.time_us = static_cast<uint64_t>(i) * 1000u;
+    s.velocity[1] = values[rng() % 9];
+    s.tilt = values[rng() % 9];
+    s.thrust_sp_body[2] = values[rng() % 9];
+    s.waypoint_index = static_cast<int>(rng() % 3) - 1;
+    ASSERT_TRUE(log.write(s, err)) << err;
+    expected += FlightLog::csvRow(s) + "\n";
+  }
+  ASSERT_TRUE(log.close(err)) << err;
+  EXPECT_EQ(log_test::readText(o.csv_path), expected);
+}
+
 TEST(FlightLog, SameSamplesGiveByteIdenticalFiles) {
   const std::string a = log_test::tempDir("det_a");
   const std::string b = log_test::tempDir("det_b");
@@ -292,6 +322,12 @@ TEST(Summary, HandComputedValues) {
                                                 "takeoff_s",
                                                 "samples",
                                                 "flying_samples",
+                                                "outcome",
+                                                "outcome_s",
+                                                "outcome_reason",
+                                                "att_modes_flown",
+                                                "thr_modes_flown",
+                                                "parameter_changes",
                                                 "scenario"};
   EXPECT_EQ(keys, expect_keys);
   EXPECT_EQ(j["waypoint_reached_s"].size(), 2u);
@@ -363,12 +399,12 @@ TEST(Summary, WritesJsonFile) {
   EXPECT_TRUE(j.contains("max_lateral_thrust"));
   EXPECT_FALSE(sum.writeFile(dir + "/missing/summary.json", err));
   EXPECT_NE(err.find("cannot create"), std::string::npos);
-  // Text that is not UTF-8 is refused with a message, not an exception.
+  // Text that is not UTF-8 never makes the JSON writer throw: the byte is written as U+FFFD.
   nlohmann::ordered_json extra;
   extra["scenario"] = std::string("bad \xff name");
-  err.clear();
-  EXPECT_FALSE(sum.writeFile(dir + "/bad.json", err, extra));
-  EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
+  ASSERT_TRUE(sum.writeFile(dir + "/bad.json", err, extra)) << err;
+  const auto bad = nlohmann::json::parse(log_test::readText(dir + "/bad.json"));
+  EXPECT_EQ(bad["scenario"].get<std::string>(), "bad \xef\xbf\xbd name");
 }
 
 TEST(EulerHelpers, MatchHandComputedAngles) {
