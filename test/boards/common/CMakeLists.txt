@@ -1,1 +1,2 @@
 # tests of boards/common
+add_subdirectory(mavlink)

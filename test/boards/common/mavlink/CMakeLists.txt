@@ -1,0 +1,40 @@
+# Tests of the MAVLink codec (boards/common/mavlink).
+fullact_add_test(test_mavlink_codec SOURCES test_mavlink_codec.cpp LIBRARY fullact_mavlink
+  LABELS mavlink)
+
+# libFuzzer target for the parser (clang only, FULLACT_FUZZ): built with the sanitizers when they
+# are on; a short bounded smoke run is a ctest. Longer runs: build/asan/.../fuzz_mavlink_parser
+# -max_total_time=600.
+option(FULLACT_FUZZ "Build the libFuzzer targets (clang only)" ON)
+if(FULLACT_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_executable(fuzz_mavlink_parser fuzz_parser.cpp)
+  target_link_libraries(fuzz_mavlink_parser PRIVATE fullact_mavlink)
+  target_compile_options(fuzz_mavlink_parser PRIVATE ${FULLACT_WARNINGS} -fsanitize=fuzzer)
+  target_link_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer)
+  add_test(NAME mavlink_parser_fuzz_smoke
+    COMMAND fuzz_mavlink_parser -runs=200000 -max_len=4096 -seed=1)
+  set_tests_properties(mavlink_parser_fuzz_smoke PROPERTIES LABELS "mavlink;fuzz" TIMEOUT 120)
+endif()
+
+# The codec's layouts against mavlink-mappings (npm, pinned), installed into the build tree by a
+# ctest fixture as the ULog cross-check is; needs node, npm and the npm registry (`ctest -L node`).
+find_program(FULLACT_NODE node)
+find_program(FULLACT_NPM npm)
+if(FULLACT_NODE AND FULLACT_NPM)
+  set(mavlink_node_dir ${CMAKE_CURRENT_BINARY_DIR}/mavlink_node CACHE INTERNAL
+      "node-mavlink install of the MAVLink tests")
+  configure_file(node/package.json ${mavlink_node_dir}/package.json COPYONLY)
+  add_test(NAME mavlink_npm_install
+    COMMAND ${FULLACT_NPM} install --no-audit --no-fund --no-package-lock --loglevel=error
+    WORKING_DIRECTORY ${mavlink_node_dir})
+  set_tests_properties(mavlink_npm_install PROPERTIES FIXTURES_SETUP mavlink_node
+    LABELS "node;mavlink" TIMEOUT 600)
+  add_test(NAME mavlink_layout_vs_mappings
+    COMMAND ${FULLACT_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/node/layout.test.js
+    WORKING_DIRECTORY ${mavlink_node_dir})
+  set_tests_properties(mavlink_layout_vs_mappings PROPERTIES FIXTURES_REQUIRED mavlink_node
+    LABELS "node;mavlink" TIMEOUT 120
+    ENVIRONMENT "FULLACT_MAVLINK_LAYOUT=$<TARGET_FILE:fullact_mavlink_layout>;NODE_PATH=${mavlink_node_dir}/node_modules")
+else()
+  message(STATUS "node/npm not found: the MAVLink cross-checks against node-mavlink are not built")
+endif()
