@@ -13,6 +13,6 @@ target_link_libraries(fullact_sitl_runner PUBLIC fullact::fullact fullact_sim fu
 target_compile_options(fullact_sitl_runner PRIVATE ${FULLACT_WARNINGS})
 
 add_executable(fullact_sitl main.cpp)
-target_link_libraries(fullact_sitl PRIVATE fullact_sitl_runner CLI11::CLI11)
+target_link_libraries(fullact_sitl PRIVATE fullact_sitl_runner fullact_sitl_mavlink CLI11::CLI11)
 target_compile_options(fullact_sitl PRIVATE ${FULLACT_WARNINGS})
 target_compile_definitions(fullact_sitl PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

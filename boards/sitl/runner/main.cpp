@@ -1,16 +1,58 @@
 // fullact_sitl: flies a scenario against the rigid-body model, lockstep, and writes flight.csv,
 // flight.ulg and summary.json. Without arguments: the paper's two-waypoint scenario, default
 // strategy. Exit status: 0 every run flown, 1 a run failed (setup refused or aborted), 2 bad input
-// (command line, scenario file, --set) before anything flew.
+// (command line, scenario file, --set) before anything flew. With --mavlink: an open-ended session
+// flown from a ground station (MavlinkSession.hpp, docs/mavlink.md) until SIGINT or SIGTERM.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "MavlinkSession.hpp"
 #include "SitlRunner.hpp"
 
 namespace fs = std::filesystem;
 using namespace fullact::sitl;
+
+namespace {
+
+// fullact_sitl --mavlink: exit 0 after a clean end (signal or --duration), 1 when the session
+// failed, 2 for a refused scenario.
+int runMavlink(const std::string& scenario_path, const std::string& airframe,
+               const std::string& out_dir, const RunOptions& run, SessionOptions session) {
+  Scenario sc;
+  sc.name = "mavlink";
+  if (!scenario_path.empty()) {
+    std::string error;
+    if (!loadScenario(scenario_path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) {
+      std::cerr << "fullact_sitl: " << error << "\n";
+      return 2;
+    }
+  }
+  session.default_airframe = airframe;
+  session.overrides = run.overrides;
+  session.seed = run.seed;
+  session.out_dir = out_dir.empty() ? (fs::path("out") / "sitl" / "mavlink").string() : out_dir;
+  session.stop = installStopSignals();
+  session.on_ready = [&session](uint16_t gcs_local, uint16_t api_local) {
+    std::printf(
+        "fullact_sitl: MAVLink ready: ground station -> udp 127.0.0.1:%u (from %u), API -> "
+        "udp 127.0.0.1:%u (from %u), speed %.3g\n",
+        static_cast<unsigned>(session.gcs_port), static_cast<unsigned>(gcs_local),
+        static_cast<unsigned>(session.api_port), static_cast<unsigned>(api_local), session.speed);
+    std::fflush(stdout);
+  };
+  const SessionResult r = runMavlinkSession(sc, session);
+  if (!r.ok) {
+    std::cerr << "fullact_sitl: " << r.error << "\n";
+    return 1;
+  }
+  std::printf("mavlink session: %.1f s simulated in %.1f s -> %s\n", r.summary.simTimeS(),
+              r.summary.toJson()["wall_time_s"].get<double>(), session.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"FullAct SITL: fly a scenario against the rigid-body multirotor model"};
@@ -22,7 +64,8 @@ int main(int argc, char** argv) {
   std::string variant_label;
   bool realtime = false;
   bool quiet = false;
-  app.add_option("--scenario", scenario_path, "scenario file (YAML, docs/scenarios.md)");
+  auto* scenario_opt =
+      app.add_option("--scenario", scenario_path, "scenario file (YAML, docs/scenarios.md)");
   app.add_option("--out", out_dir, "output directory (default out/sitl/<scenario>)");
   app.add_option("--set", sets, "NAME=VALUE parameter override, after airframe and scenario");
   auto* seed_opt = app.add_option("--seed", seed, "random seed, replaces the scenario's");
@@ -30,6 +73,17 @@ int main(int argc, char** argv) {
                  "fly one of the scenario's variants by label, or 'all' for each in DIR/<label>");
   app.add_flag("--realtime", realtime, "pace the simulation to the wall clock");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  bool mavlink = false;
+  SessionOptions session;
+  std::string airframe = std::string(FULLACT_SOURCE_DIR) + "/boards/airframes/paper_hexa.params";
+  app.add_flag("--mavlink", mavlink,
+               "open-ended session flown over MAVLink (UDP, loopback); scenario optional");
+  app.add_option("--speed", session.speed, "--mavlink: simulated seconds per wall second")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--gcs-port", session.gcs_port, "--mavlink: ground-station port (0: none)");
+  app.add_option("--api-port", session.api_port, "--mavlink: offboard API port (0: none)");
+  app.add_option("--duration", session.duration_s, "--mavlink: end after this many simulated s");
+  app.add_option("--airframe", airframe, "--mavlink: airframe when the scenario names none");
   // CLI11 reports a bad command line by throwing: caught here, where it is called. --help exits 0,
   // any other parse error 2 (bad input, as a refused scenario file or --set).
   try {
@@ -56,6 +110,10 @@ int main(int argc, char** argv) {
 
   Scenario sc;
   std::string error;
+  if (mavlink) {
+    return runMavlink(scenario_opt->count() > 0 ? scenario_path : "", airframe, out_dir, opt,
+                      session);
+  }
   if (!loadScenario(scenario_path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) {
     std::cerr << "fullact_sitl: " << error << "\n";
     return 2;
