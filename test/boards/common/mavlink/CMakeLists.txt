@@ -23,18 +23,31 @@ find_program(FULLACT_NPM npm)
 if(FULLACT_NODE AND FULLACT_NPM)
   set(mavlink_node_dir ${CMAKE_CURRENT_BINARY_DIR}/mavlink_node CACHE INTERNAL
       "node-mavlink install of the MAVLink tests")
-  configure_file(node/package.json ${mavlink_node_dir}/package.json COPYONLY)
+  # The test scripts run from the install folder, so they find its node_modules.
+  foreach(f package.json layout.test.js session.test.js)
+    configure_file(node/${f} ${mavlink_node_dir}/${f} COPYONLY)
+  endforeach()
   add_test(NAME mavlink_npm_install
     COMMAND ${FULLACT_NPM} install --no-audit --no-fund --no-package-lock --loglevel=error
     WORKING_DIRECTORY ${mavlink_node_dir})
   set_tests_properties(mavlink_npm_install PROPERTIES FIXTURES_SETUP mavlink_node
     LABELS "node;mavlink" TIMEOUT 600)
   add_test(NAME mavlink_layout_vs_mappings
-    COMMAND ${FULLACT_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/node/layout.test.js
+    COMMAND ${FULLACT_NODE} --test layout.test.js
     WORKING_DIRECTORY ${mavlink_node_dir})
   set_tests_properties(mavlink_layout_vs_mappings PROPERTIES FIXTURES_REQUIRED mavlink_node
     LABELS "node;mavlink" TIMEOUT 120
-    ENVIRONMENT "FULLACT_MAVLINK_LAYOUT=$<TARGET_FILE:fullact_mavlink_layout>;NODE_PATH=${mavlink_node_dir}/node_modules")
+    ENVIRONMENT "FULLACT_MAVLINK_LAYOUT=$<TARGET_FILE:fullact_mavlink_layout>")
+  # fullact_sitl --mavlink flown by node-mavlink as the ground station (docs/mavlink.md).
+  if(FULLACT_BUILD_BOARDS)
+    add_test(NAME mavlink_sitl_session
+      COMMAND ${FULLACT_NODE} --test --test-concurrency=1
+              session.test.js
+      WORKING_DIRECTORY ${mavlink_node_dir})
+    set_tests_properties(mavlink_sitl_session PROPERTIES FIXTURES_REQUIRED mavlink_node
+      LABELS "node;mavlink;sitl" TIMEOUT 120
+      ENVIRONMENT "FULLACT_SITL=$<TARGET_FILE:fullact_sitl>;FULLACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
 else()
   message(STATUS "node/npm not found: the MAVLink cross-checks against node-mavlink are not built")
 endif()
