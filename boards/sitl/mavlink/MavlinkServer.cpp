@@ -312,7 +312,6 @@ void MavlinkServer::handleParamSet(Link& link, const ParamSet& m) {
     statusText(kSevWarning, name + " refused: " + r.message);
     return;
   }
-  const float before = vehicle_.parameters().getFloat(id);
   if (!vehicle_.parameters().set(id, value)) {
     sendParam(&link, index);
     return;
@@ -323,10 +322,7 @@ void MavlinkServer::handleParamSet(Link& link, const ParamSet& m) {
     error_ = why;
   }
   sendParam(nullptr, index);
-  if (before != value && id == ParamId::FA_ATT_MODE) {
-    statusText(kSevInfo, std::string("FA_ATT_MODE set: ") +
-                             toString(static_cast<AttitudeStrategy>(static_cast<int>(value))));
-  }
+  // A strategy switch is reported when the controller flies it (watchEvents), not here.
 }
 
 // ---- commands -----------------------------------------------------------------------------------
@@ -706,6 +702,9 @@ void MavlinkServer::poll(double t) {
       link.parser.parse(buf.data(), n, [&](const Frame& f) { handle(link, f, t); });
     }
   }
+  for (Link& link : links_) {
+    link.udp->flush();  // answers go out at once
+  }
 }
 
 void MavlinkServer::beforeControl(double t) {
@@ -751,9 +750,9 @@ void MavlinkServer::watchEvents(const FlightControllerOutput& out) {
 void MavlinkServer::afterControl(double t, const FlightControllerOutput& out) {
   watchEvents(out);
   sendTelemetry(t);
-  // The parameter stream: a few per step on each link (PX4 streams them at the link's rate).
+  // The parameter stream: two per millisecond on each link (PX4 streams them at the link's rate).
   for (Link& link : links_) {
-    for (int k = 0; k < 8 && link.param_next < link.param_queue.size(); ++k) {
+    for (int k = 0; k < 2 && link.param_next < link.param_queue.size(); ++k) {
       sendParam(&link, link.param_queue[link.param_next++]);
     }
     // A mission upload the ground station stopped answering: ask again, give up after 5 s.
@@ -767,6 +766,7 @@ void MavlinkServer::afterControl(double t, const FlightControllerOutput& out) {
         sendMissionRequest(link);
       }
     }
+    link.udp->flush();
   }
 }
 

@@ -60,11 +60,24 @@ size_t UdpLink::receive(uint8_t* buf, size_t cap) {
 }
 
 void UdpLink::send(const uint8_t* data, size_t n) {
-  if (fd_ < 0) {
+  if (fd_ < 0 || n > kDatagramMax) {
+    return;
+  }
+  if (pending_len_ + n > kDatagramMax) {
+    flush();
+  }
+  std::memcpy(pending_ + pending_len_, data, n);
+  pending_len_ += n;
+}
+
+void UdpLink::flush() {
+  if (fd_ < 0 || pending_len_ == 0) {
     return;
   }
   // Nobody listening (ECONNREFUSED) or a full buffer: dropped, as a radio link drops.
-  (void)::sendto(fd_, data, n, 0, reinterpret_cast<const sockaddr*>(&remote_), sizeof(remote_));
+  (void)::sendto(fd_, pending_, pending_len_, 0, reinterpret_cast<const sockaddr*>(&remote_),
+                 sizeof(remote_));
+  pending_len_ = 0;
 }
 
 uint16_t UdpLink::remotePort() const { return ntohs(remote_.sin_port); }

@@ -25,8 +25,12 @@ class UdpLink {
   // One datagram into `buf` (at most `cap` bytes): its length, 0 when none is waiting. A datagram
   // from another address makes that address the peer.
   size_t receive(uint8_t* buf, size_t cap);
-  // Sends to the peer; a full socket buffer drops the datagram (telemetry is periodic).
+  // Queues a frame for the peer; frames go out together, several per datagram as PX4 packs them,
+  // when the datagram would exceed kDatagramMax or at flush(). A full socket buffer drops the
+  // datagram (telemetry is periodic, ground stations re-request what they miss).
   void send(const uint8_t* data, size_t n);
+  void flush();
+  static constexpr size_t kDatagramMax = 1200;  // bytes, below every loopback and Ethernet MTU
 
   uint16_t localPort() const { return local_port_; }
   uint16_t remotePort() const;
@@ -35,6 +39,8 @@ class UdpLink {
   int fd_{-1};
   uint16_t local_port_{0};
   sockaddr_in remote_{};
+  uint8_t pending_[kDatagramMax]{};
+  size_t pending_len_{0};
 };
 
 }  // namespace fullact::sitl

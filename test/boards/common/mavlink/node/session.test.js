@@ -334,7 +334,10 @@ test('two-waypoint mission uploaded and flown with zero tilt', async (t) => {
 });
 
 test('FA_ATT_MODE = 0 in flight, then offboard setpoints followed (the tilt appears)', async (t) => {
+  const switched = gcs.waitFor('STATUSTEXT', (s) => s.text === 'Attitude strategy switched to full_tilt',
+    5000, 'strategy STATUSTEXT');
   assert.strictEqual(await setIntParam(gcs, 'FA_ATT_MODE', 0), 0);
+  await switched;
   const target = [0, 0, -3];
   const sp = () => {
     const m = new common.SetPositionTargetLocalNed();
