@@ -337,8 +337,7 @@ bool MavlinkServer::requestMessage(Link& link, uint32_t id) {
 }
 
 void MavlinkServer::handleCommand(Link& link, uint16_t command, const float (&p)[7], int32_t x,
-                                  int32_t y, bool is_int, double t) {
-  (void)t;
+                                  int32_t y, bool is_int, uint8_t frame) {
   auto answer = [&](const LinkResult& r) {
     if (!r.ok) {
       statusText(kSevWarning, r.why);
@@ -392,7 +391,12 @@ void MavlinkServer::handleCommand(Link& link, uint16_t command, const float (&p)
         target.y() = l.y();
       }
       if (std::isfinite(p[6])) {
-        target.z() = static_cast<float>(origin_.alt_m - static_cast<double>(p[6]));
+        // COMMAND_INT in a relative-altitude frame: above home; otherwise AMSL.
+        const bool relative = is_int && (frame == 3 || frame == 6);
+        const double amsl =
+            static_cast<double>(p[6]) +
+            (relative ? origin_.alt_m - static_cast<double>(modes_.home().z()) : 0.0);
+        target.z() = static_cast<float>(origin_.alt_m - amsl);
       }
       const float yaw = std::isfinite(p[3]) ? deg2rad(p[3]) : kNaN;
       answer(modes_.reposition(target, yaw));
@@ -603,7 +607,7 @@ void MavlinkServer::handle(Link& link, const Frame& frame, double t) {
         return;
       }
       const float p[7] = {m.param1, m.param2, m.param3, m.param4, m.param5, m.param6, m.param7};
-      handleCommand(link, m.command, p, 0, 0, false, t);
+      handleCommand(link, m.command, p, 0, 0, false, 0);
       return;
     }
     case CommandInt::kId: {
@@ -613,7 +617,7 @@ void MavlinkServer::handle(Link& link, const Frame& frame, double t) {
         return;
       }
       const float p[7] = {m.param1, m.param2, m.param3, m.param4, kNaN, kNaN, m.z};
-      handleCommand(link, m.command, p, m.x, m.y, true, t);
+      handleCommand(link, m.command, p, m.x, m.y, true, m.frame);
       return;
     }
     case SetMode::kId: {

@@ -71,8 +71,9 @@ class MavlinkServer {
   void sendAll(const M& m);
 
   void handle(Link& link, const mavlink::Frame& frame, double t);
+  // p: param1..7 (COMMAND_INT: z as param7); x, y and frame: COMMAND_INT's (is_int).
   void handleCommand(Link& link, uint16_t command, const float (&p)[7], int32_t x, int32_t y,
-                     bool is_int, double t);
+                     bool is_int, uint8_t frame);
   void ack(Link& link, uint16_t command, uint8_t result);
   void handleParamSet(Link& link, const mavlink::ParamSet& m);
   void sendParam(Link* link, size_t index);  // nullptr: every link

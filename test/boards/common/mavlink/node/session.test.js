@@ -441,6 +441,34 @@ test('MANUAL_CONTROL moves the vehicle in Position mode', async (t) => {
   assert.strictEqual(hold.result, common.MavResult.ACCEPTED);
 });
 
+test('DO_REPOSITION (COMMAND_INT, AMSL) flies to the point and holds', async () => {
+  const home = gcs.last.HOME_POSITION;
+  const here = pos(gcs);
+  const target = [here[0], here[1] + 2, -4];
+  const lat = home.latitude / 1e7 + ((target[0] - home.x) / 6371000) / DEG;
+  const lon = home.longitude / 1e7 +
+    ((target[1] - home.y) / (6371000 * Math.cos(home.latitude / 1e7 * DEG))) / DEG;
+  const c = new common.CommandInt();
+  c.targetSystem = SYS;
+  c.targetComponent = 1;
+  c.frame = common.MavFrame.GLOBAL;
+  c.command = common.MavCmd.DO_REPOSITION;
+  c.current = 0;
+  c.autocontinue = 0;
+  c._param1 = -1;
+  c._param2 = 1;
+  c._param3 = 0;
+  c._param4 = NaN;
+  c.x = Math.round(lat * 1e7);
+  c.y = Math.round(lon * 1e7);
+  c.z = home.altitude / 1000 - (target[2] - home.z);  // AMSL
+  const ack = gcs.waitFor('COMMAND_ACK', (a) => a.command === common.MavCmd.DO_REPOSITION, 5000);
+  gcs.send(c);
+  assert.strictEqual((await ack).result, common.MavResult.ACCEPTED);
+  await simWait(gcs, 6);
+  assert.ok(dist(pos(gcs), target) < 0.3, `at ${pos(gcs)}, asked ${target}`);
+});
+
 test('an out-of-range PARAM_SET is refused with the old value and a STATUSTEXT', async () => {
   const before = gcs.statustexts.length;
   const text = gcs.waitFor('STATUSTEXT', (s) => s.text.includes('FA_ATT_MODE'), 5000);
