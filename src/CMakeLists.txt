@@ -68,19 +68,32 @@ fullact_add_module(control_allocation
           control_allocation/ControlAllocationConfig.cpp
           control_allocation/ActuatorEffectivenessRotors.cpp
   DEPENDS lateral_limit parameters)
-fullact_add_module(takeoff SOURCES takeoff/Takeoff.cpp takeoff/TakeoffConfig.cpp
+fullact_add_module(motion_planning
+  SOURCES motion_planning/VelocitySmoothing.cpp motion_planning/PositionSmoothing.cpp
+          motion_planning/PositionSmoothingConfig.cpp
   DEPENDS parameters)
+fullact_add_module(takeoff SOURCES takeoff/Takeoff.cpp takeoff/TakeoffConfig.cpp
+  DEPENDS parameters motion_planning)
 fullact_add_module(land_detector
   SOURCES land_detector/LandDetector.cpp land_detector/LandDetectorConfig.cpp
   DEPENDS parameters)
 fullact_add_module(derivative_estimator SOURCES derivative_estimator/DerivativeEstimator.cpp)
+fullact_add_module(navigator
+  SOURCES navigator/Mission.cpp navigator/Navigator.cpp navigator/NavigatorConfig.cpp
+  DEPENDS parameters)
+fullact_add_module(flight_tasks
+  SOURCES flight_tasks/FlightTask.cpp flight_tasks/FlightTaskManual.cpp
+          flight_tasks/FlightTaskAuto.cpp flight_tasks/FlightModeManager.cpp
+          flight_tasks/FlightTasksConfig.cpp
+  DEPENDS parameters motion_planning takeoff)
 fullact_add_module(commander
   SOURCES commander/Commander.cpp commander/CommanderConfig.cpp
-  DEPENDS parameters takeoff land_detector)
+  DEPENDS parameters land_detector)
 fullact_add_module(flight_controller
-  SOURCES flight_controller/FlightController.cpp flight_controller/FlightControllerConfig.cpp
-          flight_controller/LoopTimer.cpp
+  SOURCES flight_controller/FlightController.cpp flight_controller/FlightControllerModes.cpp
+          flight_controller/FlightControllerConfig.cpp flight_controller/LoopTimer.cpp
   DEPENDS parameters lateral_limit position_control attitude_setpoint thrust_setpoint
-          attitude_control rate_control control_allocation commander derivative_estimator)
+          attitude_control rate_control control_allocation commander derivative_estimator
+          navigator flight_tasks)
 
 set(FULLACT_MODULES ${FULLACT_MODULES} PARENT_SCOPE)

@@ -85,6 +85,8 @@ Result FlightController::applyParameters() {
     keepFirst(r, rate_control_.setParams(c.rate));
     keepFirst(r, allocator_.setParams(c.allocation));
     keepFirst(r, commander_.setParams(c.commander));
+    keepFirst(r, navigator_.setParams(c.navigator));
+    keepFirst(r, modes_.setParams(c.tasks));
     // The lateral limit: a constant when FA_LAT_MAX >= 0, else the table from the geometry.
     if (fc.lat_max >= 0.f) {
       keepFirst(r, constant_limit_.setConstant(fc.lat_max));
@@ -109,19 +111,9 @@ Result FlightController::applyParameters() {
   return r;
 }
 
-Result FlightController::arm() {
-  if (!initialized_) {
-    return Result::failure("arm refused: flight controller not initialized");
-  }
-  const Result r = commander_.arm();
-  if (r) {
-    resetControllers();
-  }
-  return r;
-}
-
 void FlightController::disarm() {
-  commander_.disarm();
+  (void)commander_.disarm(true);
+  modes_.deactivate();
   resetControllers();
   if (geometry_pending_ && initialized_) {
     const Result r = applyGeometry();
@@ -131,12 +123,6 @@ void FlightController::disarm() {
     }
   }
   idleOutput(true);
-}
-
-Result FlightController::takeoff() { return commander_.takeoff(); }
-Result FlightController::land() { return commander_.land(); }
-Result FlightController::startInAir(const VehicleState& state) {
-  return commander_.startInAir(state);
 }
 
 void FlightController::resetControllers() {
@@ -181,7 +167,12 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   s.acceleration = acceleration_.value();
   s.yaw = eulerFromQuat(state.attitude).z();
   position_control_.setState(s);
-  const TrajectorySetpoint sp = commander_.update(dt, state, s.yaw);
+  const PositionSetpointTriplet& targets = navigator_.update(navigatorInput(state, s.yaw));
+  if (navigator_.takeoffComplete()) {
+    commander_.takeoffComplete();
+  }
+  const TrajectorySetpoint sp = modes_.update(
+      dt, commander_.navState(), targets, FlightTaskState{state.position, state.velocity, s.yaw});
   position_control_.setInputSetpoint(sp);
   failsafe_active_ = !position_control_.update(dt);
   if (failsafe_active_) {
@@ -194,7 +185,7 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   if (!std::isfinite(yaw_sp_)) {
     yaw_sp_ = 0.f;
   }
-  pose_sp_ = commander_.flyingUserPose() ? Quat(sp.attitude.normalized()) : quatFromYaw(yaw_sp_);
+  pose_sp_ = sp.hasAttitude() ? Quat(sp.attitude.normalized()) : quatFromYaw(yaw_sp_);
   out_.velocity_sp = position_control_.velocitySetpoint();
   out_.acceleration_sp = position_control_.accelerationSetpoint();
   out_.yaw_sp = yaw_sp_;
@@ -246,19 +237,18 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
   if (!initialized_) flags |= kFcNotInitialized;
   if (effectiveness().valid() && !effectiveness().fullyActuated()) flags |= kFcUnderactuated;
   if (geometry_pending_) flags |= kFcGeometryPending;
-  out_.state = commander_.state();
   out_.flags = flags;
-
+  updateCommander(time_us, state);
   if (!initialized_ || !commander_.armed()) {
     idleOutput(true);
+    publishStatus();
     return out_;
   }
   if (!unitQuat(state.attitude) || !state.body_rates.allFinite()) {
     out_.flags |= kFcStateInvalid;  // nothing sensible can be computed: the last commands held
     return out_;
   }
-  if (commander_.state() == FlightState::Armed) {
-    idleOutput(false);
+  if (commander_.landed() && idleOnGround(state)) {
     return out_;
   }
   float dt_rate = 0.f;
@@ -272,9 +262,9 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
   if (pos_loop_.due(time_us, rate_tolerance_us_, &dt)) {
     runPosition(dt, state);
     out_.flags |= kFcRanPosition;
-    if (commander_.checkLanded(dt, state.velocity, thrust_ned_.z())) {
+    if (commander_.checkLanded(dt, state.velocity, thrust_ned_.z(), this->state())) {
       disarm();  // (the commander is already disarmed: this resets the controllers)
-      out_.state = commander_.state();
+      publishStatus();
       return out_;
     }
   }
@@ -286,7 +276,7 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
   runRate(dt_rate, state);
   if (out_.allocation_status != AllocationStatus::Ok) out_.flags |= kFcAllocationDegraded;
   out_.thrust_ned = thrust_ned_;
-  out_.state = commander_.state();
+  publishStatus();
   return out_;
 }
 

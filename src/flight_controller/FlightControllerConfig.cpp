@@ -22,7 +22,8 @@ Result FlightControllerConfig::validate() const {
   const Result parts[] = {controller.validate(),        position.validate(),
                           attitude_setpoint.validate(), thrust_setpoint.validate(),
                           attitude.validate(),          rate.validate(),
-                          allocation.validate(),        commander.validate()};
+                          allocation.validate(),        commander.validate(),
+                          navigator.validate(),         tasks.validate()};
   for (const Result& r : parts) {
     if (!r) {
       return r;
@@ -49,6 +50,8 @@ void readParams(const ParameterStore& store, FlightControllerConfig& out) {
   readParams(store, out.rate);
   readParams(store, out.allocation);
   readParams(store, out.commander);
+  readParams(store, out.navigator);
+  readParams(store, out.tasks);
 }
 
 }  // namespace fullact

@@ -1,4 +1,5 @@
-// Where MPC_TKO_*, MIS_TAKEOFF_ALT and MPC_Z_VEL_P_ACC flow into Takeoff.
+// Where MPC_TKO_*, MIS_TAKEOFF_ALT, MPC_Z_VEL_P_ACC, MPC_ACC_UP_MAX and MPC_JERK_AUTO flow into
+// Takeoff.
 #include "fullact/takeoff/Takeoff.hpp"
 
 namespace fullact {
@@ -9,6 +10,8 @@ void readParams(const ParameterStore& store, TakeoffParams& out) {
   out.altitude = store.getFloat(ParamId::MIS_TAKEOFF_ALT);
   const float z_vel_p = store.getFloat(ParamId::MPC_Z_VEL_P_ACC);
   out.ramp_start_speed = z_vel_p > 0.f ? kGravity / z_vel_p : 0.f;
+  out.braking_acc = store.getFloat(ParamId::MPC_ACC_UP_MAX);
+  out.braking_jerk = store.getFloat(ParamId::MPC_JERK_AUTO);
 }
 
 Result configure(Takeoff& module, const ParameterStore& store) {

@@ -1,6 +1,9 @@
 // The FullAct control cascade, wired as PX4 wires its modules, with PX4's multi-rate structure:
 //
-//   position loop (FA_POS_LOOP_HZ, ~50 Hz)   PositionControl -> F_des^I
+//   position loop (FA_POS_LOOP_HZ, ~50 Hz)   Commander (mode, failsafes) -> Navigator (targets of
+//                                            the auto modes) -> FlightModeManager (the mode's
+//                                            flight task: a TrajectorySetpoint) -> PositionControl
+//                                            -> F_des^I
 //   attitude loop (FA_ATT_LOOP_HZ, 250 Hz)   AttitudeSetpointGenerator -> q_sp,
 //                                            ThrustSetpointGenerator (F_des^I re-projected with the
 //                                            freshest attitude) -> F_sp^B, AttitudeControl ->
@@ -13,8 +16,12 @@
 // them; a refused set keeps every previous value and raises kFcParamRejected. So FA_ATT_MODE,
 // FA_THR_MODE and every gain can change in flight (the generators make strategy switches bumpless).
 //
-// The flight states and the setpoint each one flies are the Commander's; arm(), takeoff() ... pass
-// through to it, and the controller resets what must start afresh.
+// A ground station or a simulation drives it like a PX4 vehicle (docs/control.md, "Flight
+// modes"): command() takes vehicle commands (arm, disarm, takeoff, land, return, set mode,
+// reposition) and answers with a Result and its reason; setManualControl() the sticks and
+// setOffboardSetpoint() an offboard computer's setpoints, each with its time stamp (the time base
+// of update()); setMission() the mission. The output says the navigation state and its PX4 custom
+// mode. The commander and the flight tasks decide; this class only wires and schedules.
 //
 // Firmware code: fixed-size storage, no heap in update(). init() reads the airframe geometry and
 // computes the lateral thrust limit table (a few thousand small LPs): call it before flight.
@@ -32,7 +39,9 @@
 #include "fullact/derivative_estimator/DerivativeEstimator.hpp"
 #include "fullact/flight_controller/FlightControllerConfig.hpp"
 #include "fullact/flight_controller/LoopTimer.hpp"
+#include "fullact/flight_tasks/FlightModeManager.hpp"
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
+#include "fullact/navigator/Navigator.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact/position_control/PositionControl.hpp"
 #include "fullact/rate_control/RateControl.hpp"
@@ -58,6 +67,11 @@ struct FlightControllerOutput {
   std::array<float, kMaxRotors> u{};  // rotor commands; entries >= count are 0
   int count{0};
   FlightState state{FlightState::Disarmed};
+  NavState nav_state{NavState::AutoLoiter};       // flown now (PX4 vehicle_status.nav_state)
+  uint32_t custom_mode{0x03040000u};              // its PX4 custom mode (Hold)
+  FailsafeReason failsafe{FailsafeReason::None};  // the link loss being flown, if any
+  int mission_current{-1};                        // item being flown, -1 without a mission
+  int mission_reached{-1};                        // last item reached, -1 before the first
   uint32_t flags{kFcNotInitialized};
   const char* param_message{""};  // why the last refused parameter push was refused
 
@@ -91,23 +105,44 @@ class FlightController {
   // update()), without changing anything: lets a board refuse a change before making it.
   static Result checkParameters(const ParameterStore& store);
 
-  Result arm();      // Disarmed -> Armed; needs init()
-  void disarm();     // any -> Disarmed: rotors at zero, integrators and generators reset
-  Result takeoff();  // Armed -> Takeoff
-  Result land();     // Takeoff / Flying -> Landing
-  // Armed -> Flying at once, holding `state`'s position and yaw: for simulations that start in the
-  // air with the rotors already at hover. Refused if the state is not finite.
+  // A vehicle command (VehicleCommand, vehicle_command:: builders in commander/Commander.hpp):
+  // accepted, or refused with the reason (e.g. "mode refused: no mission"). Arming needs init().
+  Result command(const VehicleCommand& cmd);
+  Result setMode(NavState mode) { return command(vehicle_command::setMode(mode)); }
+
+  Result arm();      // Disarmed -> Armed (idle on the ground); needs init()
+  void disarm();     // any -> Disarmed (forced): rotors at zero, integrators and generators reset
+  Result takeoff();  // NAV_TAKEOFF to MIS_TAKEOFF_ALT: armed -> AUTO_TAKEOFF, then Hold
+  Result land();     // NAV_LAND: in the air -> AUTO_LAND, disarms when landed
+  // Armed -> in the air at once (Hold at `state`'s position and yaw, home there): for simulations
+  // that start in the air with the rotors already at hover. Refused if the state is not finite.
   Result startInAir(const VehicleState& state);
 
-  // The setpoint flown in the Flying state (PX4 trajectory_setpoint; NaN = not controlled). Before
-  // the first one, Flying holds the takeoff position.
-  void setSetpoint(const TrajectorySetpoint& setpoint) { commander_.setSetpoint(setpoint); }
+  // The pilot's sticks and the offboard computer's setpoints (PX4 trajectory_setpoint, NaN = not
+  // controlled, plus an attitude for the full-pose strategy), stamped in update()'s time base.
+  void setManualControl(const ManualControlSetpoint& sticks);
+  void setOffboardSetpoint(const TrajectorySetpoint& setpoint, uint64_t time_us);
+
+  // The mission (Mission::set's checks: all or nothing), read back item by item, cleared.
+  Result setMission(const MissionItem* items, size_t count);
+  void clearMission();
+  const Mission& mission() const { return navigator_.mission(); }
+
+  // A raw setpoint flown as it is, a step (tests, the paper's step-input comparisons): the vehicle
+  // holds (AUTO_LOITER) with this as its target. During a takeoff it is flown once the takeoff is
+  // done; any command clears it.
+  void setSetpoint(const TrajectorySetpoint& setpoint);
 
   // One call per rate-loop period. time_us must increase.
   const FlightControllerOutput& update(uint64_t time_us, const VehicleState& state);
 
   const FlightControllerOutput& output() const { return out_; }
-  FlightState state() const { return commander_.state(); }
+  FlightState state() const;
+  NavState navState() const { return commander_.navState(); }
+  const VehicleStatus& status() const { return commander_.status(); }
+  const HomePosition& home() const { return commander_.home(); }
+  const Navigator& navigator() const { return navigator_; }
+  const FlightModeManager& flightModes() const { return modes_; }
   const Effectiveness& effectiveness() const { return airframe_.effectiveness(); }
   const LateralThrustLimit& lateralLimit() const { return *active_limit_; }
   const PositionControl& positionControl() const { return position_control_; }
@@ -117,6 +152,12 @@ class FlightController {
   Result applyParameters();
   Result applyGeometry();
   void runPosition(float dt, const VehicleState& state);
+  NavigatorInput navigatorInput(const VehicleState& state, float yaw) const;
+  void publishStatus();
+  // The commander's step (failsafes act on the ground too); a disarm it decides is carried out.
+  void updateCommander(uint64_t time_us, const VehicleState& state);
+  // Armed on the ground: idles the rotors (true) until the mode's task asks to take off (false).
+  bool idleOnGround(const VehicleState& state);
   void runAttitude(float dt, const VehicleState& state);
   void runRate(float dt, const VehicleState& state);
   void idleOutput(bool rotors_off);
@@ -139,6 +180,8 @@ class FlightController {
   LateralThrustLimit constant_limit_{};
   const LateralThrustLimit* active_limit_{&constant_limit_};
   Commander commander_{};
+  Navigator navigator_{};
+  FlightModeManager modes_{};
   DerivativeEstimator acceleration_{};          // of the velocity, for the position D term
   DerivativeEstimator angular_acceleration_{};  // of the body rates, for the rate D term
 
@@ -148,6 +191,7 @@ class FlightController {
   uint32_t rate_tolerance_us_{500};
 
   bool failsafe_active_{false};
+  uint64_t now_us_{0};
 
   // Values between the loops.
   Vec3 thrust_ned_{0.f, 0.f, 0.f};

@@ -8,6 +8,8 @@
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/commander/Commander.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
+#include "fullact/flight_tasks/FlightModeManager.hpp"
+#include "fullact/navigator/Navigator.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact/position_control/PositionControl.hpp"
 #include "fullact/rate_control/RateControl.hpp"
@@ -36,6 +38,8 @@ struct FlightControllerConfig {
   RateControlParams rate;
   ControlAllocatorParams allocation;
   CommanderParams commander;
+  NavigatorParams navigator;
+  FlightTasksParams tasks;
 
   // The first refusal of any part, its message naming the parameter.
   Result validate() const;

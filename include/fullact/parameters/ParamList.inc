@@ -3,6 +3,9 @@
 // No include guard on purpose. A missing file is a build error, never a silently smaller table.
 #include "fullact/parameters/defs/fa.def"
 #include "fullact/parameters/defs/mpc.def"
+#include "fullact/parameters/defs/mpc_modes.def"
+#include "fullact/parameters/defs/nav.def"
+#include "fullact/parameters/defs/com.def"
 #include "fullact/parameters/defs/mc.def"
 #include "fullact/parameters/defs/loop.def"
 #include "fullact/parameters/defs/ca.def"
