@@ -37,6 +37,7 @@ struct LogSample {
   int motor_count{0};
 
   // FullAct status.
+  int nav_state{-1};              // PX4 vehicle_status.nav_state (NavState's value)
   int att_strategy{0};            // FA_ATT_MODE in use
   int thr_strategy{0};            // FA_THR_MODE in use
   double tilt{0};                 // rad, tilt of the vehicle (angle of z_B from down)

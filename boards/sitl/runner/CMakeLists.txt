@@ -4,6 +4,7 @@ add_library(fullact_sitl_runner STATIC
   ParameterLayers.cpp
   SitlVehicle.cpp
   Sequencer.cpp
+  ModeInputs.cpp
   SampleBuilder.cpp
   RunWriter.cpp
   SitlRunner.cpp)

@@ -45,6 +45,7 @@ LogSample buildLogSample(uint64_t time_us, const PlantTruth& truth, FlightState 
         i < out.count ? out.u[static_cast<size_t>(i)] : LogSample::kNaN;
   }
   s.motor_count = out.count;
+  s.nav_state = static_cast<int>(out.nav_state);
   s.att_strategy = static_cast<int>(out.attitude_sp.strategy);
   s.thr_strategy = static_cast<int>(out.thrust_sp.strategy);
   const sim::Vec3d z_b = x.attitude * sim::Vec3d::UnitZ();

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "ModeInputs.hpp"
 #include "SampleBuilder.hpp"
 
 namespace fullact::sitl {
@@ -55,7 +56,11 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
 
   SitlVehicle vehicle;
   std::string why;
-  if (!vehicle.setUp(sc, variant, opt, why) || !vehicle.launch(sc.initial_in_air, why)) {
+  // A mission takes off by itself (AUTO_MISSION started on the ground).
+  ModeInputs inputs(sc);
+  if (!vehicle.setUp(sc, variant, opt, why) ||
+      !vehicle.launch(sc.initial_in_air, !sc.mission, why) ||
+      !inputs.start(vehicle.controller(), why)) {
     res.error = why;
     return res;
   }
@@ -72,6 +77,7 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   res.summary.setWaypointCount(sc.waypoints.size());
   Sequencer sequencer(sc);
   FlightController& fc = vehicle.controller();
+  int mission_reached = -1;
 
   // ---- lockstep flight --------------------------------------------------------------------------
   const double dt = SitlVehicle::kDt;
@@ -84,17 +90,33 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
     const double t = vehicle.time();
     const uint64_t t_us = vehicle.timeUs();
 
+    // In mission mode the navigator sequences the waypoints; the sequencer only the changes.
     const SequencerStep step = sequencer.update(t, vehicle.simulator().state().position,
-                                                fc.state() == FlightState::Flying);
+                                                !sc.mission && fc.state() == FlightState::Flying);
     if (!applySequencerStep(step, sequencer, sc.path, t, vehicle, writer, res.summary, why)) {
       return stop(why);
     }
+    inputs.update(t_us, fc, res.notes);
 
     const FlightControllerOutput& out = vehicle.control();
+    if (sc.mission && out.mission_reached != mission_reached) {
+      mission_reached = out.mission_reached;
+      const int w = inputs.waypointOfItem(mission_reached);
+      if (w >= 0 && (!res.summary.waypointReached(static_cast<size_t>(w), t) ||
+                     !writer.waypointReached(static_cast<size_t>(w), t_us, why))) {
+        return stop(why.empty() ? "waypoint " + std::to_string(w) + " is not in the summary" : why);
+      }
+    }
 
     if (k % log_every == 0) {
-      const LogSample s = buildLogSample(t_us, truthOf(vehicle.simulator()), fc.state(), out,
-                                         sequencer.target(), sequencer.targetIndex());
+      const ScenarioWaypoint* target = sequencer.target();
+      int target_index = sequencer.targetIndex();
+      if (sc.mission) {
+        target_index = inputs.waypointOfItem(out.mission_current);
+        target = target_index >= 0 ? &sc.waypoints[static_cast<size_t>(target_index)] : nullptr;
+      }
+      const LogSample s =
+          buildLogSample(t_us, truthOf(vehicle.simulator()), fc.state(), out, target, target_index);
       res.summary.add(s);
       if (opt.on_sample) {
         opt.on_sample(s);

@@ -4,7 +4,8 @@
 //
 // The rooms it is built from, each usable by another front end: ParameterLayers (where parameter
 // values come from), SitlVehicle (parameters, plant and controller of one flight), Sequencer (the
-// scenario's waypoints and timed events), SampleBuilder (one log tick), RunWriter (the files).
+// scenario's waypoints and timed events), ModeInputs (mission, sticks, offboard stream, mode
+// requests), SampleBuilder (one log tick), RunWriter (the files).
 #pragma once
 
 #include <functional>
@@ -34,6 +35,7 @@ struct RunResult {
   Summary summary;
   std::string label;               // variant label, "" for the plain scenario
   std::vector<std::string> files;  // what was written
+  std::vector<std::string> notes;  // refused mode requests, with their time and reason
 };
 
 // Carries out what one Sequencer update asked, at time `t` [s]: the due parameter changes (set

@@ -95,12 +95,15 @@ bool SitlVehicle::setUp(const Scenario& sc, const ScenarioVariant* variant, cons
   return true;
 }
 
-bool SitlVehicle::launch(bool in_air, std::string& why) {
+bool SitlVehicle::launch(bool in_air, bool take_off, std::string& why) {
   if (const Result r = fc_.arm(); !r) {
     why = std::string("arm: ") + r.message;
     return false;
   }
   if (!in_air) {
+    if (!take_off) {
+      return true;
+    }
     if (const Result r = fc_.takeoff(); !r) {
       why = std::string("takeoff: ") + r.message;
       return false;

@@ -50,8 +50,10 @@ class SitlVehicle {
                            const SetupOptions& options, std::string& why);
 
   // Arms, then either enters flight at once with the rotors at the hover command (`in_air`, as the
-  // paper's simulations start) or takes off.
-  [[nodiscard]] bool launch(bool in_air, std::string& why);
+  // paper's simulations start) or, with `take_off`, takes off (else it idles on the ground until a
+  // mode takes off).
+  [[nodiscard]] bool launch(bool in_air, std::string& why) { return launch(in_air, true, why); }
+  [[nodiscard]] bool launch(bool in_air, bool take_off, std::string& why);
 
   // One controller update at the plant's time on the measured (noisy) state; the rotor commands
   // are kept for advance().

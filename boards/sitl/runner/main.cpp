@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
+    for (const std::string& note : r.notes) {
+      std::fprintf(stderr, "fullact_sitl: %s\n", note.c_str());
+    }
     const Summary& s = r.summary;
     std::printf(
         "%s%s: max tilt %.2f deg, max |roll| %.2f deg, max |pitch| %.2f deg, rms pos err "

@@ -418,6 +418,67 @@ bool readParamChanges(Reader& r, const YAML::Node& n, const ScenarioLoadOptions&
   return true;
 }
 
+template <typename E>
+void sortByTime(std::vector<E>& v) {
+  std::stable_sort(v.begin(), v.end(), [](const E& a, const E& b) { return a.time_s < b.time_s; });
+}
+
+bool readSticks(Reader& r, const YAML::Node& n, Scenario& sc) {
+  if (!r.sequence(n, "sticks")) return false;
+  for (size_t i = 0; i < n.size(); ++i) {
+    Section s;
+    ScenarioSticks st;
+    st.line = Reader::lineOf(n[i]);
+    if (!r.open(n[i], "sticks[]", index("sticks", i), s) || !r.get(s, "time_s", st.time_s) ||
+        !r.get(s, "roll", st.roll) || !r.get(s, "pitch", st.pitch) || !r.get(s, "yaw", st.yaw) ||
+        !r.get(s, "throttle", st.throttle) || !r.get(s, "lost", st.lost)) {
+      return false;
+    }
+    sc.sticks.push_back(st);
+  }
+  sortByTime(sc.sticks);
+  return true;
+}
+
+bool readOffboard(Reader& r, const YAML::Node& n, Scenario& sc) {
+  Section s;
+  if (!r.open(n, "offboard", "offboard", s) || !r.get(s, "rate_hz", sc.offboard_rate_hz)) {
+    return false;
+  }
+  const YAML::Node sp = n["setpoints"];
+  if (!r.sequence(sp, "offboard.setpoints")) return false;
+  for (size_t i = 0; i < sp.size(); ++i) {
+    Section e;
+    ScenarioOffboard o;
+    o.line = Reader::lineOf(sp[i]);
+    if (!r.open(sp[i], "offboard.setpoints[]", index("offboard.setpoints", i), e) ||
+        !r.get(e, "time_s", o.time_s) || !r.get(e, "position", o.position) ||
+        !r.get(e, "velocity", o.velocity) || !r.get(e, "acceleration", o.acceleration) ||
+        !r.get(e, "yaw_deg", o.yaw_deg) || !r.get(e, "lost", o.lost)) {
+      return false;
+    }
+    sc.offboard.push_back(o);
+  }
+  sortByTime(sc.offboard);
+  return true;
+}
+
+bool readModeChanges(Reader& r, const YAML::Node& n, Scenario& sc) {
+  if (!r.sequence(n, "mode_changes")) return false;
+  for (size_t i = 0; i < n.size(); ++i) {
+    Section s;
+    ScenarioModeChange m;
+    m.line = Reader::lineOf(n[i]);
+    if (!r.open(n[i], "mode_changes[]", index("mode_changes", i), s) ||
+        !r.get(s, "time_s", m.time_s) || !r.choice(s, "mode", m.mode)) {
+      return false;
+    }
+    sc.mode_changes.push_back(m);
+  }
+  sortByTime(sc.mode_changes);
+  return true;
+}
+
 bool readWind(Reader& r, const YAML::Node& n, Scenario& sc) {
   ScenarioWind& w = sc.wind;
   Section s;
@@ -593,7 +654,7 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
   long long seed = static_cast<long long>(sc.seed);
   if (!r.get(s, "duration_s", sc.duration_s) || !r.get(s, "log_rate_hz", sc.log_rate_hz) ||
       !r.get(s, "takeoff_alt_m", sc.takeoff_alt_m) || !r.integer(s, "seed", seed) ||
-      !r.get(s, "land_at_end", sc.land_at_end)) {
+      !r.get(s, "land_at_end", sc.land_at_end) || !r.get(s, "mission", sc.mission)) {
     return false;
   }
   sc.seed = static_cast<uint64_t>(seed);
@@ -608,6 +669,11 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
     return false;
   }
   if (root["waypoints"].IsDefined() && !readWaypoints(r, root["waypoints"], sc)) return false;
+  if (root["sticks"].IsDefined() && !readSticks(r, root["sticks"], sc)) return false;
+  if (root["offboard"].IsDefined() && !readOffboard(r, root["offboard"], sc)) return false;
+  if (root["mode_changes"].IsDefined() && !readModeChanges(r, root["mode_changes"], sc)) {
+    return false;
+  }
   if (root["wind"].IsDefined() && !readWind(r, root["wind"], sc)) return false;
   if (root["walls"].IsDefined() && !readWalls(r, root["walls"], sc)) return false;
   if (root["external_forces"].IsDefined() && !readForces(r, root["external_forces"], sc))
@@ -622,6 +688,21 @@ bool readScenario(Reader& r, const YAML::Node& root, const std::string& base_dir
       return r.failLine(pc.line, "parameter_changes.time_s",
                         fmt(pc.time_s) + " s is after the end of the flight (duration_s " +
                             fmt(sc.duration_s) + ")");
+    }
+  }
+  for (const auto& m : sc.mode_changes) {
+    if (m.time_s > sc.duration_s) {
+      return r.failLine(m.line, "mode_changes.time_s",
+                        fmt(m.time_s) + " s is after the end of the flight (duration_s " +
+                            fmt(sc.duration_s) + ")");
+    }
+  }
+  if (sc.mission) {
+    for (const auto& w : sc.waypoints) {
+      if (w.has_attitude || w.timeout_s > 0.0) {
+        return r.failLine(w.line, "waypoints.points",
+                          "a mission waypoint has no attitude and no timeout (`mission: true`)");
+      }
     }
   }
   for (const auto& f : sc.failures) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,38 @@ struct ScenarioVariant {
   int line{0};
 };
 
+// The pilot's sticks from `time_s` on (held until the next entry), PX4 manual_control_setpoint
+// ranges; `lost` stops sending (the radio link is lost until a later entry).
+struct ScenarioSticks {
+  double time_s{0};
+  double roll{0};
+  double pitch{0};
+  double yaw{0};
+  double throttle{0};
+  bool lost{false};
+  int line{0};
+};
+
+// An offboard setpoint from `time_s` on, sent at `Scenario::offboard_rate_hz` (NaN: not
+// controlled); `lost` stops the stream.
+struct ScenarioOffboard {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double time_s{0};
+  ScenarioVec3 position{kNaN, kNaN, kNaN};      // m, NED
+  ScenarioVec3 velocity{kNaN, kNaN, kNaN};      // m/s, NED
+  ScenarioVec3 acceleration{kNaN, kNaN, kNaN};  // m/s^2, NED
+  double yaw_deg{kNaN};
+  bool lost{false};
+  int line{0};
+};
+
+// A mode request at `time_s` (a ground station's DO_SET_MODE); a refusal is reported, not fatal.
+struct ScenarioModeChange {
+  double time_s{0};
+  std::string mode;  // one of the `mode_changes[].mode` words (ScenarioSchema.cpp)
+  int line{0};
+};
+
 struct Scenario {
   std::string path;  // the file loaded
   std::string name;  // `name`, default: file name without extension
@@ -114,6 +147,11 @@ struct Scenario {
   double takeoff_alt_m{0};     // > 0: climb this far above the start before the first waypoint
   bool land_at_end{false};     // descend to the start altitude after the last waypoint
   std::vector<ScenarioWaypoint> waypoints;
+  bool mission{false};  // the waypoints are a mission flown in AUTO_MISSION (else position steps)
+  std::vector<ScenarioSticks> sticks;                  // sorted by time (stable)
+  double offboard_rate_hz{20};                         // rate of the offboard stream
+  std::vector<ScenarioOffboard> offboard;              // sorted by time (stable)
+  std::vector<ScenarioModeChange> mode_changes;        // sorted by time (stable)
   std::vector<ScenarioParam> parameters;               // applied at start, in file order
   std::vector<ScenarioParamChange> parameter_changes;  // sorted by time (stable)
   ScenarioWind wind;

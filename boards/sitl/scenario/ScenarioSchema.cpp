@@ -129,6 +129,62 @@ std::vector<ScenarioKey> buildTable() {
       key("waypoints.points[]#pitch_deg", T::Element, "deg", kNone, -90, 90,
           "pitch of the attitude (6-element form)"),
 
+      key("mission", T::Bool, "", 0, 0, 0,
+          "true: the waypoints are uploaded as a mission and flown in mission mode (AUTO_MISSION: "
+          "a jerk-limited trajectory to each, `acceptance_m` horizontally and NAV_MC_ALT_RAD "
+          "vertically, `hold_s` there, a landing item when `land_at_end`); false: each waypoint "
+          "is a position step"),
+
+      section("sticks", T::List, "none", "the pilot's sticks, a time line, below",
+              "Each entry holds from `time_s` until the next; the sticks are sent at 50 Hz "
+              "(PX4 manual_control_setpoint ranges). An entry with `lost: true` stops sending: "
+              "after COM_RC_LOSS_T the manual modes fail safe (Hold, then Land)."),
+      required(key("sticks[].time_s", T::Number, "s", 0, 0, kMaxTime, "from this time on")),
+      key("sticks[].roll", T::Number, "-", 0, -1, 1, "roll stick, right positive"),
+      key("sticks[].pitch", T::Number, "-", 0, -1, 1, "pitch stick, forward positive"),
+      key("sticks[].yaw", T::Number, "-", 0, -1, 1, "yaw stick, clockwise positive"),
+      key("sticks[].throttle", T::Number, "-", 0, -1, 1,
+          "throttle stick, up positive (0: centred, hold the altitude)"),
+      key("sticks[].lost", T::Bool, "", 0, 0, 0, "true: stop sending from here on"),
+
+      section("offboard", T::Mapping, "none", "an offboard computer's setpoint stream, below"),
+      openBelow(key("offboard.rate_hz", T::Number, "Hz", 20, 0, 1000,
+                    "stream rate (OFFBOARD needs more than 2 Hz)")),
+      required(section("offboard.setpoints", T::List, "", "the setpoints, a time line",
+                       "Each entry is sent from `time_s` until the next. Components not given are "
+                       "not controlled (PX4 trajectory_setpoint's NaN rule). An entry with `lost: "
+                       "true` stops the stream: after COM_OF_LOSS_T OFFBOARD fails safe (Hold, "
+                       "then Land).")),
+      required(
+          key("offboard.setpoints[].time_s", T::Number, "s", 0, 0, kMaxTime, "from this time on")),
+      shown(key("offboard.setpoints[].position", T::Vec3, "m", kNone, -kMaxPos, kMaxPos,
+                "position setpoint, NED"),
+            "not controlled"),
+      shown(key("offboard.setpoints[].velocity", T::Vec3, "m/s", kNone, -100, 100,
+                "velocity setpoint, NED (feed-forward with a position)"),
+            "not controlled"),
+      shown(key("offboard.setpoints[].acceleration", T::Vec3, "m/s^2", kNone, -100, 100,
+                "acceleration setpoint, NED (feed-forward)"),
+            "not controlled"),
+      shown(key("offboard.setpoints[].yaw_deg", T::Number, "deg", kNone, -360, 360, "heading"),
+            "hold the heading"),
+      key("offboard.setpoints[].lost", T::Bool, "", 0, 0, 0, "true: stop the stream from here on"),
+
+      section("mode_changes", T::List, "none", "timed mode requests, below",
+              "A ground station's mode switch (PX4 DO_SET_MODE) at `time_s`. A refused request "
+              "(e.g. `offboard` without a stream, `mission` without waypoints) is printed with its "
+              "reason and the flight goes on in the mode it was in."),
+      ranged(required(key("mode_changes[].time_s", T::Number, "s", 0, 0, kMaxTime,
+                          "simulated time of the request")),
+             "[0, `duration_s`]"),
+      [] {
+        ScenarioKey k = required(text("mode_changes[].mode", T::Choice, "",
+                                      "the mode (PX4's: `hold` is AUTO_LOITER, `mission` "
+                                      "AUTO_MISSION, `rtl` AUTO_RTL)"));
+        k.choices = "manual|stabilized|altctl|posctl|acro|offboard|mission|hold|rtl|land|takeoff";
+        return k;
+      }(),
+
       section("wind", T::Mapping, "no wind", "below"),
       key("wind.steady_mps", T::Vec3, "m/s", 0, -60, 60,
           "mean wind, the direction the air moves (`[5, 0, 0]` blows toward North)"),

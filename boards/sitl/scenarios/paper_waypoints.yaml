@@ -12,6 +12,9 @@ initial:
   position: [0, 0, 0]     # "inertial zero with zero attitude"
   yaw_deg: 0
   in_air: true            # the paper starts the flight there, hovering
+# Flown as the paper's PX4 flew them: a mission in mission mode (a jerk-limited trajectory to each
+# waypoint), not position steps.
+mission: true
 waypoints:
   acceptance_m: 0.3
   hold_s: 3

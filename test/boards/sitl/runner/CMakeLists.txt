@@ -7,3 +7,7 @@ add_dependencies(test_sitl_scenarios fullact_sitl)
 # builder.
 fullact_add_test(test_sitl_runner_parts SOURCES test_setup.cpp test_sequencer.cpp
                  test_sample_builder.cpp LIBS fullact_sitl_runner LABELS sitl)
+
+# Flights in the flight modes (mission, Position mode with sticks, offboard, failsafes).
+fullact_add_test(test_sitl_modes SOURCES test_modes.cpp LIBS fullact_sitl_runner
+                 LABELS closed_loop)

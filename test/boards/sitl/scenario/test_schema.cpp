@@ -42,6 +42,10 @@ std::string validValue(const ScenarioKey& k) {
     case T::Waypoint: return "[0, 0, 0, 0]";
     case T::List: return "[]";
     case T::Bool: return "false";
+    case T::Choice: {
+      const std::string c = k.choices;
+      return c.substr(0, c.find('|'));
+    }
     default: return "{}";
   }
 }
@@ -167,6 +171,8 @@ TEST(ScenarioSchema, DefaultsAreTheStructDefaults) {
   const ScenarioWall wall;
   const ScenarioForce force;
   const ScenarioRotorFailure failure;
+  const ScenarioSticks sticks;
+  const ScenarioOffboard offboard;
   const std::map<std::string, double> structs = {
       {"duration_s", sc.duration_s},
       {"seed", static_cast<double>(sc.seed)},
@@ -177,6 +183,14 @@ TEST(ScenarioSchema, DefaultsAreTheStructDefaults) {
       {"initial.in_air", sc.initial_in_air ? 1.0 : 0.0},
       {"takeoff_alt_m", sc.takeoff_alt_m},
       {"land_at_end", sc.land_at_end ? 1.0 : 0.0},
+      {"mission", sc.mission ? 1.0 : 0.0},
+      {"sticks[].roll", sticks.roll},
+      {"sticks[].pitch", sticks.pitch},
+      {"sticks[].yaw", sticks.yaw},
+      {"sticks[].throttle", sticks.throttle},
+      {"sticks[].lost", sticks.lost ? 1.0 : 0.0},
+      {"offboard.rate_hz", sc.offboard_rate_hz},
+      {"offboard.setpoints[].lost", offboard.lost ? 1.0 : 0.0},
       {"waypoints.acceptance_m", wp.acceptance_m},
       {"waypoints.hold_s", wp.hold_s},
       {"waypoints.timeout_s", wp.timeout_s},
