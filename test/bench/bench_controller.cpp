@@ -4,7 +4,10 @@
 //                      attitude + rate + allocation), replaying the states of a real closed-loop
 //                      flight (ideal rigid body, paper hexarotor, 2 m step): the 1 us
 //                      target.
-//   BM_RateLoopStep    the same flight with the default 50/250/1000 Hz rates, per 1 kHz call.
+//   BM_FullStepMission, BM_FullStepPosctl  the same with a flight mode's task: a mission (the
+//                      jerk-limited trajectory), Position mode with a stick held.
+//   BM_RateLoopStep    the same flight with the default 50/250/1000 Hz rates, per 1 kHz call
+//                      (BM_RateLoopStepMission: in mission mode).
 //   BM_FullStepSaturated  every loop, with inconsistent wobbling states that saturate the
 //   allocation
 //                      (the prioritized LP path): a worst case, not a flight.
@@ -110,8 +113,13 @@ struct Recording {
   std::vector<uint64_t> times;
 };
 
+// What the replayed flight flies after the takeoff: the raw setpoint (a step, no flight task's
+// work), a mission in AUTO_MISSION (the jerk-limited trajectory), or Position mode with the pitch
+// stick held forward (stick shaping and velocity smoothing; the sticks sent at 50 Hz).
+enum class Flown { Raw, Mission, Posctl };
+
 void replay(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uint64_t step_us,
-            int att_mode) {
+            int att_mode, Flown flown = Flown::Raw) {
   ParameterStore params;
   if (!benchParams(st, params, pos_hz, att_hz, rate_hz, att_mode)) {
     return;
@@ -135,17 +143,42 @@ void replay(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uin
     return;
   }
   fly(8.0);
-  TrajectorySetpoint sp;
-  sp.position = Vec3(2.f, 1.f, -3.f);
-  sp.yaw = 0.3f;
-  if (att_mode == 5) sp.attitude = quatFromEuler(deg2rad(3.f), 0.f, 0.3f);
-  fc.setSetpoint(sp);
+  ManualControlSetpoint sticks;
+  sticks.pitch = 0.5f;
+  const uint64_t sticks_every = 20000 / step_us;  // 50 Hz
+  if (flown == Flown::Raw) {
+    TrajectorySetpoint sp;
+    sp.position = Vec3(2.f, 1.f, -3.f);
+    sp.yaw = 0.3f;
+    if (att_mode == 5) sp.attitude = quatFromEuler(deg2rad(3.f), 0.f, 0.3f);
+    fc.setSetpoint(sp);
+  } else if (flown == Flown::Mission) {
+    MissionItem items[2];
+    items[0].position = Vec3(2.f, 1.f, -3.f);
+    items[0].yaw = 0.3f;
+    items[1].position = Vec3(4.f, -1.f, -2.5f);
+    if (!fc.setMission(items, 2) || !fc.setMode(NavState::AutoMission)) {
+      st.SkipWithError("mission refused");
+      return;
+    }
+  } else {
+    sticks.timestamp_us = t;
+    fc.setManualControl(sticks);
+    if (!fc.setMode(NavState::Posctl)) {
+      st.SkipWithError("Position mode refused");
+      return;
+    }
+  }
   Recording rec;
   rec.snapshot.emplace(fc);
   const int n = static_cast<int>(4.0 / dt);
   for (int k = 0; k < n; ++k, t += step_us) {
     rec.states.push_back(body.state());
     rec.times.push_back(t);
+    if (flown == Flown::Posctl && k % sticks_every == 0) {
+      sticks.timestamp_us = t;
+      fc.setManualControl(sticks);
+    }
     body.step(fc.effectiveness(), fc.update(t, body.state()), dt);
   }
   std::optional<FlightController> run;
@@ -158,8 +191,17 @@ void replay(benchmark::State& st, float pos_hz, float att_hz, float rate_hz, uin
       k = 0;
       st.ResumeTiming();
     }
+    if (flown == Flown::Posctl && k % sticks_every == 0) {
+      sticks.timestamp_us = rec.times[k];
+      run->setManualControl(sticks);
+    }
     benchmark::DoNotOptimize(run->update(rec.times[k], rec.states[k]));
     ++k;
+  }
+  if (fc.navState() != (flown == Flown::Mission  ? NavState::AutoMission
+                        : flown == Flown::Posctl ? NavState::Posctl
+                                                 : NavState::AutoLoiter)) {
+    st.SkipWithError("the recorded flight left its mode");
   }
 }
 
@@ -167,6 +209,21 @@ void BM_FullStep(benchmark::State& st) {
   replay(st, 500.f, 500.f, 500.f, 2000, static_cast<int>(st.range(0)));
 }
 BENCHMARK(BM_FullStep)->DenseRange(0, 5)->ArgName("FA_ATT_MODE");
+
+void BM_FullStepMission(benchmark::State& st) {
+  replay(st, 500.f, 500.f, 500.f, 2000, static_cast<int>(st.range(0)), Flown::Mission);
+}
+BENCHMARK(BM_FullStepMission)->DenseRange(0, 5)->ArgName("FA_ATT_MODE");
+
+void BM_FullStepPosctl(benchmark::State& st) {
+  replay(st, 500.f, 500.f, 500.f, 2000, static_cast<int>(st.range(0)), Flown::Posctl);
+}
+BENCHMARK(BM_FullStepPosctl)->DenseRange(0, 5)->ArgName("FA_ATT_MODE");
+
+void BM_RateLoopStepMission(benchmark::State& st) {
+  replay(st, 50.f, 250.f, 1000.f, 1000, 1, Flown::Mission);
+}
+BENCHMARK(BM_RateLoopStepMission);
 
 void BM_RateLoopStep(benchmark::State& st) { replay(st, 50.f, 250.f, 1000.f, 1000, 1); }
 BENCHMARK(BM_RateLoopStep);

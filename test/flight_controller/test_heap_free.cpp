@@ -152,3 +152,81 @@ TEST(FlightControllerHeap, NoAllocationAfterInit) {
     EXPECT_EQ(mallocs, 0u) << "C allocator calls in the control loop";
   }
 }
+
+// Every flight mode, its failsafes and the mode-side entry points (sticks, offboard setpoints, a
+// mission upload, vehicle commands), flown with the heap watched.
+TEST(FlightControllerHeap, NoAllocationInAnyMode) {
+  auto params = std::make_unique<ParameterStore>();
+  ASSERT_TRUE(test::loadAirframe(*params, "paper_hexa.params"));
+  auto fc = std::make_unique<FlightController>(*params);
+  ASSERT_TRUE(fc->init().ok);
+  test::RigidBody body;
+  body.fromParameters(*params);
+  MissionItem mission[3];
+  mission[0].position = Vec3(2.f, 0.f, -3.f);
+  mission[1].position = Vec3(2.f, 2.f, -3.f);
+  mission[1].hold_time = 0.5f;
+  mission[2].command = NavCommand::Land;
+
+  std::size_t news = 0;
+  std::size_t mallocs = 0;
+  uint64_t t = 1000;
+  std::array<bool, 20> entered{};
+  {
+    EigenHeapForbidden forbid;
+    test::ScopedAllocationCount count;
+    ManualControlSetpoint sticks;
+    TrajectorySetpoint offboard;
+    offboard.position = Vec3(0.f, 1.f, -3.f);
+    bool sticks_lost = false;
+    auto fly = [&](int steps, float pitch) {
+      for (int k = 0; k < steps; ++k, t += 1000) {
+        if (k % 20 == 0) {
+          sticks.timestamp_us = t;
+          sticks.pitch = pitch;
+          if (!sticks_lost) fc->setManualControl(sticks);
+          fc->setOffboardSetpoint(offboard, t);
+        }
+        body.step(fc->effectiveness(), fc->update(t, body.state()), 1e-3);
+        entered[static_cast<size_t>(fc->navState())] = true;
+      }
+    };
+    auto mode = [&](NavState m) {
+      const Result r = fc->setMode(m);
+      EXPECT_TRUE(r.ok) << toString(m) << ": " << r.message;
+    };
+    ASSERT_TRUE(fc->arm().ok);
+    fly(500, 0.f);
+    ASSERT_TRUE(fc->takeoff().ok);
+    fly(8000, 0.f);
+    for (NavState m : {NavState::Posctl, NavState::Altctl, NavState::Stabilized, NavState::Manual,
+                       NavState::Offboard}) {
+      mode(m);
+      fly(2000, 0.2f);
+      mode(NavState::AutoLoiter);
+      fly(2000, 0.f);
+    }
+    ASSERT_TRUE(fc->setMission(mission, 2).ok);
+    mode(NavState::AutoMission);
+    fly(8000, 0.f);
+    ASSERT_TRUE(fc->command(vehicle_command::reposition(Vec3(0.f, 0.f, -4.f))).ok);
+    fly(4000, 0.f);
+    ASSERT_TRUE(fc->command(vehicle_command::returnToLaunch()).ok);
+    fly(3000, 0.f);
+    mode(NavState::Posctl);
+    sticks_lost = true;  // manual control lost: Hold, then Land
+    fly(60000, 0.f);
+    ASSERT_TRUE(fc->setMission(mission, 3).ok);  // a new upload while landed
+    news = count.count();
+    mallocs = count.mallocCount();
+  }
+  for (NavState m : kNavStates) {
+    if (m == NavState::Acro) continue;  // refused
+    EXPECT_TRUE(entered[static_cast<size_t>(m)]) << toString(m) << " never flown";
+  }
+  EXPECT_EQ(fc->state(), FlightState::Disarmed);  // the failsafe landed and disarmed
+  EXPECT_EQ(news, 0u) << "operator new calls in the control loop";
+  if (test::mallocCountingAvailable()) {
+    EXPECT_EQ(mallocs, 0u) << "C allocator calls in the control loop";
+  }
+}
