@@ -16,9 +16,9 @@
 // them; a refused set keeps every previous value and raises kFcParamRejected. So FA_ATT_MODE,
 // FA_THR_MODE and every gain can change in flight (the generators make strategy switches bumpless).
 //
-// A ground station or a simulation drives it like a PX4 vehicle (docs/control.md, "Flight
-// modes"): command() takes vehicle commands (arm, disarm, takeoff, land, return, set mode,
-// reposition) and answers with a Result and its reason; setManualControl() the sticks and
+// A ground station or a simulation drives it like a PX4 vehicle (docs/modes.md, "The
+// controller's interface"): command() takes vehicle commands (arm, disarm, takeoff, land, return,
+// set mode, reposition) and answers with a Result and its reason; setManualControl() the sticks and
 // setOffboardSetpoint() an offboard computer's setpoints, each with its time stamp (the time base
 // of update()); setMission() the mission. The output says the navigation state and its PX4 custom
 // mode. The commander and the flight tasks decide; this class only wires and schedules.
@@ -119,7 +119,11 @@ class FlightController {
   Result startInAir(const VehicleState& state);
 
   // The pilot's sticks and the offboard computer's setpoints (PX4 trajectory_setpoint, NaN = not
-  // controlled, plus an attitude for the full-pose strategy), stamped in update()'s time base.
+  // controlled, plus an attitude for the full-pose strategy), stamped in update()'s time base. The
+  // NaN components are the type mask: a MAVLink SET_POSITION_TARGET_LOCAL_NED's ignored fields
+  // become NaN (SET_ATTITUDE_TARGET's quaternion goes into `attitude`). OFFBOARD can be entered
+  // once two setpoints less than 0.5 s apart have arrived, the last less than 0.5 s ago (PX4's
+  // 2 Hz); COM_OF_LOSS_T after the last one the failsafe holds, then lands.
   void setManualControl(const ManualControlSetpoint& sticks);
   void setOffboardSetpoint(const TrajectorySetpoint& setpoint, uint64_t time_us);
 

@@ -1,5 +1,5 @@
 // The jerk-limited trajectory generator of the auto modes (the role of PX4's PositionSmoothing,
-// our own design: docs/control.md, "Trajectory generator"). Each update() moves a trajectory state
+// our own design: docs/modes.md, "Trajectory generator"). Each update() moves a trajectory state
 // (position, velocity, acceleration) one step toward a target point:
 //
 // - along the line to the target, approach() of VelocitySmoothing.hpp: the fastest motion within

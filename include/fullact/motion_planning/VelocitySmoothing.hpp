@@ -1,5 +1,5 @@
 // Jerk-limited motion along one axis (the idea of PX4's VelocitySmoothing, derived here in
-// docs/control.md, "Trajectory generator"): the time-optimal change of a velocity with the
+// docs/modes.md, "Trajectory generator"): the time-optimal change of a velocity with the
 // acceleration bounded by A and the jerk by J, ending with zero acceleration. It has at most three
 // constant-jerk phases: the acceleration ramps toward a peak, holds it, and ramps back to zero.
 //
@@ -45,7 +45,7 @@ float stoppingDistance(float v, float acc_max, float jerk_max);
 float maxSpeedForDistance(float d, float v_exit, float acc_max, float jerk_max);
 
 // Duration of the time-optimal straight segment of length d from rest to rest with speed limit
-// v_max, acceleration limit acc_max and jerk limit jerk_max (the closed form of docs/control.md).
+// v_max, acceleration limit acc_max and jerk limit jerk_max (the closed form of docs/modes.md).
 float restToRestTime(float d, float v_max, float acc_max, float jerk_max);
 
 // One step of dt toward a goal `dist` >= 0 ahead of m.x (measured from m.x), passing it at
