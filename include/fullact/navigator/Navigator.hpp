@@ -102,13 +102,11 @@ class Navigator {
   // Mission progress.
   uint32_t mission_generation_{0};
   size_t index_{0};
-  bool item_started_{false};
   bool item_reached_{false};
   uint64_t reached_us_{0};
   int reached_index_{-1};
   bool finished_{false};
   bool inserted_takeoff_{false};  // a takeoff before the mission's first item (started landed)
-  bool was_landed_{true};
 
   // Command targets for the next activation.
   bool reposition_pending_{false};

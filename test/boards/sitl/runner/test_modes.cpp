@@ -359,3 +359,38 @@ TEST(Refusals, ScenarioKeysAreChecked) {
                              "bad.yaml", "", sc, error));
   EXPECT_NE(error.find("attitude"), std::string::npos) << error;
 }
+
+// ---- every strategy in every kind of mode -------------------------------------------------------
+
+TEST(EveryStrategy, FliesPositionModeAndOffboard) {
+  for (int mode = 0; mode <= 5; ++mode) {
+    SCOPED_TRACE("FA_ATT_MODE " + std::to_string(mode));
+    const Flight f = fly(parse(hovering("MPC_VEL_MANUAL: 5, FA_ATT_MODE: " + std::to_string(mode),
+                                        "duration_s: 30\n"
+                                        "mode_changes:\n"
+                                        "  - {time_s: 0.5, mode: posctl}\n"
+                                        "  - {time_s: 10, mode: offboard}\n"
+                                        "sticks:\n"
+                                        "  - {time_s: 0}\n"
+                                        "  - {time_s: 1, roll: 1}\n"
+                                        "  - {time_s: 5}\n"
+                                        "offboard:\n"
+                                        "  setpoints: [{time_s: 9, position: [1, 1, -4]}]\n")));
+    ASSERT_TRUE(f.result.notes.empty()) << f.result.notes.front();
+    double v_east = 0.0;
+    for (const auto& s : f.samples) {
+      if (s.time_us < 10'000'000) v_east = std::max(v_east, s.velocity[1]);
+      if (s.time_us > 9'500'000 && s.time_us < 10'000'000) {
+        // Braked from 5 m/s (the strategies that bound the lateral thrust come back to the point
+        // where the braking trajectory ended more slowly).
+        EXPECT_LT(hspeed(s), 0.3) << "t = " << s.time_us * 1e-6;
+        EXPECT_EQ(s.nav_state, static_cast<int>(NavState::Posctl));
+      }
+    }
+    EXPECT_NEAR(v_east, 5.0, 0.25);  // the stick moved it at MPC_VEL_MANUAL
+    const LogSample& last = f.samples.back();
+    EXPECT_EQ(last.nav_state, static_cast<int>(NavState::Offboard));
+    EXPECT_LT(std::hypot(last.position[0] - 1.0, last.position[1] - 1.0), 0.1);
+    EXPECT_NEAR(last.position[2], -4.0, 0.1);
+  }
+}
