@@ -119,11 +119,11 @@ void MavlinkServer::sendHeartbeat(Link* link) {
   const uint8_t main = static_cast<uint8_t>((hb.custom_mode >> 16) & 0xFF);
   // MAV_MODE_FLAG: custom mode enabled; stabilized in every mode we fly; guided/auto as PX4 says.
   hb.base_mode = 1 | 16;
-  if (main == px4_mode::kMainAuto) {
+  if (main == 4) {  // PX4 AUTO: auto, guided
     hb.base_mode |= 4 | 8;
-  } else if (main == px4_mode::kMainOffboard) {
+  } else if (main == 6) {  // OFFBOARD: guided
     hb.base_mode |= 8;
-  } else if (main == px4_mode::kMainPosctl || main == px4_mode::kMainAltctl) {
+  } else if (main == 2 || main == 3) {  // ALTCTL, POSCTL: manual input
     hb.base_mode |= 64;
   }
   if (modes_.armed()) {
@@ -158,7 +158,7 @@ void MavlinkServer::sendProtocolVersion(Link& link) {
 }
 
 void MavlinkServer::sendHome(Link* link) {
-  HomePosition h;
+  mavlink::HomePosition h;
   const Vec3 home = modes_.home();
   double lat = 0, lon = 0, alt = 0;
   origin_.toGlobal(home, lat, lon, alt);
@@ -330,7 +330,7 @@ bool MavlinkServer::requestMessage(Link& link, uint32_t id) {
   switch (id) {
     case AutopilotVersion::kId: sendAutopilotVersion(link); return true;
     case ProtocolVersion::kId: sendProtocolVersion(link); return true;
-    case HomePosition::kId: sendHome(&link); return true;
+    case mavlink::HomePosition::kId: sendHome(&link); return true;
     case Heartbeat::kId: sendHeartbeat(&link); return true;
     default: return false;
   }
@@ -380,7 +380,7 @@ void MavlinkServer::handleCommand(Link& link, uint16_t command, const float (&p)
       }
       const auto main = static_cast<uint8_t>(std::lround(p[1]));
       const auto sub = static_cast<uint8_t>(std::lround(std::isfinite(p[2]) ? p[2] : 0.f));
-      answer(modes_.setMode(px4_mode::make(main, sub)));
+      answer(modes_.setMode(static_cast<uint32_t>(main) << 16 | static_cast<uint32_t>(sub) << 24));
       return;
     }
     case 192: {  // MAV_CMD_DO_REPOSITION: param4 yaw [deg], lat/lon, param7/z altitude AMSL
@@ -439,6 +439,7 @@ void MavlinkServer::finishUpload(Link& link) {
     li.command = it.command;
     li.yaw = std::isfinite(it.param4) ? deg2rad(it.param4) : kNaN;
     li.acceptance_radius = it.command == 16 ? it.param2 : 0.f;
+    li.hold_time = it.command == 16 && std::isfinite(it.param1) ? it.param1 : 0.f;
     switch (it.frame) {
       case 0:    // MAV_FRAME_GLOBAL (AMSL)
       case 5:    // GLOBAL_INT

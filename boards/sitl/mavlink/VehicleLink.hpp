@@ -1,12 +1,8 @@
 // What the MAVLink server asks of the vehicle, in the library's units (local NED metres, radians):
 // arming, takeoff, landing, modes by PX4 custom mode, offboard setpoints, sticks, missions. The one
-// file that knows how the flight controller takes them, so the server does not change when the
-// controller's mode API does.
-//
-// The controller on this branch has no flight modes yet (arm / takeoff / land and one trajectory
-// setpoint). Until it has, this class flies the PX4 modes the link offers on top of that setpoint:
-// Hold, Mission, Offboard, Position (sticks as velocities), Return and Reposition. When the
-// controller's commander gets PX4's modes, these become pass-throughs.
+// file that knows the flight controller's mode interface (FlightController::command(),
+// setOffboardSetpoint(), setManualControl(), setMission(); docs/modes.md), so the server does not
+// change when that interface does. The controller's commander decides; this class only converts.
 #pragma once
 
 #include <cstddef>
@@ -18,22 +14,13 @@
 
 namespace fullact::sitl {
 
-// PX4 custom modes (main mode << 16 | sub mode << 24).
-namespace px4_mode {
-constexpr uint8_t kMainManual = 1, kMainAltctl = 2, kMainPosctl = 3, kMainAuto = 4, kMainAcro = 5,
-                  kMainOffboard = 6, kMainStabilized = 7;
-constexpr uint8_t kSubTakeoff = 2, kSubLoiter = 3, kSubMission = 4, kSubRtl = 5, kSubLand = 6;
-constexpr uint32_t make(uint8_t main, uint8_t sub = 0) {
-  return static_cast<uint32_t>(main) << 16 | static_cast<uint32_t>(sub) << 24;
-}
-}  // namespace px4_mode
-
 // One mission item in local coordinates (the server converts from MISSION_ITEM_INT).
 struct LocalMissionItem {
   uint16_t command{16};          // MAV_CMD_NAV_WAYPOINT 16, NAV_LAND 21, NAV_TAKEOFF 22
   Vec3 position{0.f, 0.f, 0.f};  // [m] NED; a NaN component keeps the current one
   float yaw{kNaN};               // [rad], NaN: keep the heading
-  float acceptance_radius{0.f};  // [m], <= 0: the default
+  float acceptance_radius{0.f};  // [m], <= 0: the default (NAV_ACC_RAD)
+  float hold_time{0.f};          // [s] at a waypoint once reached
 };
 
 // A result in the host idiom, with the MAVLink answer it maps to.
@@ -50,11 +37,10 @@ class VehicleLink {
 
   // ---- state, for telemetry -----------------------------------------------------------------
   bool armed() const;
-  uint8_t landedState() const;                           // MAV_LANDED_STATE
-  uint32_t customMode() const;                           // PX4 custom mode flown now
-  int missionCurrent() const { return mission_index_; }  // -1 outside a mission
-  const std::vector<LocalMissionItem>& mission() const { return mission_; }
-  Vec3 home() const { return home_; }  // where it armed (local NED)
+  uint8_t landedState() const;  // MAV_LANDED_STATE
+  uint32_t customMode() const;  // PX4 custom mode flown now
+  int missionCurrent() const;   // -1 without a mission
+  Vec3 home() const;            // where it armed (local NED); before that, where it is
 
   // ---- requests -------------------------------------------------------------------------------
   LinkResult arm();
@@ -74,32 +60,18 @@ class VehicleLink {
   LinkResult setMission(const std::vector<LocalMissionItem>& items);
   void clearMission();
 
-  // Once per control step before SitlVehicle::control(), at time `t` [s]: flies the current mode.
-  // Returns the index of a mission item reached in this step, else -1.
+  // Once per control step before SitlVehicle::control(), at time `t` [s]. Returns the index of a
+  // mission item reached since the last call, else -1.
   int update(double t);
 
  private:
-  enum class Mode : uint8_t { Hold, Mission, Offboard, Posctl, Rtl };
   Vec3 position() const;
-  float yaw() const;
-  void hold(const Vec3& position, float yaw);
-  void startMissionItem();
+  uint64_t timeUs(double t) const;
 
   SitlVehicle& vehicle_;
-  Mode mode_{Mode::Hold};
-  Vec3 home_{0.f, 0.f, 0.f};
-  std::vector<LocalMissionItem> mission_;
-  int mission_index_{-1};
-  bool mission_item_started_{false};
+  int last_reached_{-1};
   double last_offboard_t_{-1.0};
   TrajectorySetpoint offboard_sp_{};
-  double last_manual_t_{-1.0};
-  float sticks_[4]{0.f, 0.f, 0.f, 0.f};  // roll, pitch, yaw, throttle
-  bool stick_hold_valid_{false};
-  Vec3 stick_hold_{0.f, 0.f, 0.f};
-  float stick_yaw_{0.f};
-  float pending_takeoff_alt_{kNaN};  // [m] above home, flown once the takeoff has ended
-  double last_t_{0.0};
 };
 
 }  // namespace fullact::sitl

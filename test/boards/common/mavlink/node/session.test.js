@@ -175,6 +175,10 @@ function dist(a, b) {
 
 // ---- the session ------------------------------------------------------------------------------
 const gcs = new Gcs();
+// The streams a mode needs (offboard setpoints, sticks) come from one timer, so one test can hand
+// the stream over to the next without a gap the failsafes would see.
+let streamFn = null;
+let streamTimer = null;
 let sitl = null;
 let outDir = null;
 let exited = null;
@@ -189,9 +193,11 @@ test.before(async () => {
   sitl.stderr.on('data', (d) => process.stderr.write(d));
   exited = new Promise((resolve) => sitl.on('exit', (code, signal) => resolve({ code, signal })));
   await gcs.waitFor('HEARTBEAT', () => true, 10000);
+  streamTimer = setInterval(() => streamFn && streamFn(), 20);
 });
 
 test.after(() => {
+  clearInterval(streamTimer);
   if (sitl && sitl.exitCode === null) sitl.kill('SIGKILL');
   gcs.close();
 });
@@ -352,8 +358,8 @@ test('FA_ATT_MODE = 0 in flight, then offboard setpoints followed (the tilt appe
     m.yaw = 0;
     gcs.send(m);
   };
-  const stream = setInterval(sp, 50 / SPEED * 4);
-  try {
+  streamFn = sp;
+  {
     sp();
     await new Promise((r) => setTimeout(r, 50));
     let maxTilt = 0;
@@ -368,8 +374,6 @@ test('FA_ATT_MODE = 0 in flight, then offboard setpoints followed (the tilt appe
     t.diagnostic(`offboard: max tilt ${(maxTilt / DEG).toFixed(2)} deg, error ${dist(pos(gcs), target).toFixed(3)} m`);
     assert.ok(maxTilt > 2 * DEG, `full-tilt tilts while it moves: ${(maxTilt / DEG).toFixed(2)} deg`);
     assert.ok(dist(pos(gcs), target) < 0.3, `offboard position ${pos(gcs)}`);
-  } finally {
-    clearInterval(stream);
   }
 });
 
@@ -391,8 +395,8 @@ test('SET_ATTITUDE_TARGET in full-pose holds a 10 deg roll at a fixed position',
     m.thrustBody = [0, 0, 0];
     gcs.send(m);
   };
-  const stream = setInterval(send, 20);
-  try {
+  streamFn = send;
+  {
     send();
     await simWait(gcs, 6);
     const a = gcs.last.ATTITUDE;
@@ -400,8 +404,6 @@ test('SET_ATTITUDE_TARGET in full-pose holds a 10 deg roll at a fixed position',
     assert.ok(Math.abs(a.roll - 10 * DEG) < 1 * DEG, `roll ${(a.roll / DEG).toFixed(2)} deg`);
     assert.ok(Math.abs(a.pitch) < 1 * DEG, `pitch ${(a.pitch / DEG).toFixed(2)} deg`);
     assert.ok(dist(pos(gcs), held) < 0.3, `position ${pos(gcs)} vs ${held}`);
-  } finally {
-    clearInterval(stream);
   }
   assert.strictEqual(await setIntParam(gcs, 'FA_ATT_MODE', 2), 2);
 });
@@ -418,8 +420,8 @@ test('MANUAL_CONTROL moves the vehicle in Position mode', async (t) => {
     m.buttons = 0;
     gcs.send(m);
   };
-  const stream = setInterval(send, 10);
-  try {
+  streamFn = send;
+  {
     send();
     await new Promise((r) => setTimeout(r, 50));
     const m = await setMode(gcs, 3);
@@ -434,11 +436,13 @@ test('MANUAL_CONTROL moves the vehicle in Position mode', async (t) => {
     t.diagnostic(`manual: moved ${moved.toFixed(2)} m north`);
     assert.ok(moved > 1, `moved north ${moved.toFixed(2)} m`);
     assert.ok(Math.abs(pos(gcs)[2] - start[2]) < 0.5, 'altitude kept with the throttle centred');
-  } finally {
-    clearInterval(stream);
   }
+  const zBefore = pos(gcs)[2];
   const hold = await setMode(gcs, 4, 3);
   assert.strictEqual(hold.result, common.MavResult.ACCEPTED);
+  streamFn = null;
+  await simWait(gcs, 3);
+  assert.ok(Math.abs(pos(gcs)[2] - zBefore) < 0.3, `Hold keeps the altitude: ${zBefore} -> ${pos(gcs)[2]}`);
 });
 
 test('DO_REPOSITION (COMMAND_INT, AMSL) flies to the point and holds', async () => {
@@ -459,14 +463,16 @@ test('DO_REPOSITION (COMMAND_INT, AMSL) flies to the point and holds', async () 
   c._param2 = 1;
   c._param3 = 0;
   c._param4 = NaN;
-  c.x = Math.round(lat * 1e7);
-  c.y = Math.round(lon * 1e7);
-  c.z = home.altitude / 1000 - (target[2] - home.z);  // AMSL
+  // node-mavlink names COMMAND_INT's x, y, z _param5.._param7.
+  c._param5 = Math.round(lat * 1e7);
+  c._param6 = Math.round(lon * 1e7);
+  c._param7 = home.altitude / 1000 - (target[2] - home.z);  // AMSL
   const ack = gcs.waitFor('COMMAND_ACK', (a) => a.command === common.MavCmd.DO_REPOSITION, 5000);
   gcs.send(c);
   assert.strictEqual((await ack).result, common.MavResult.ACCEPTED);
   await simWait(gcs, 6);
-  assert.ok(dist(pos(gcs), target) < 0.3, `at ${pos(gcs)}, asked ${target}`);
+  assert.ok(dist(pos(gcs), target) < 0.3,
+    `at ${pos(gcs)}, asked ${target}; mode ${gcs.last.HEARTBEAT.customMode.toString(16)}; ${gcs.statustexts.slice(-4).join(' | ')}`);
 });
 
 test('an out-of-range PARAM_SET is refused with the old value and a STATUSTEXT', async () => {
