@@ -359,22 +359,20 @@ test('FA_ATT_MODE = 0 in flight, then offboard setpoints followed (the tilt appe
     gcs.send(m);
   };
   streamFn = sp;
-  {
-    sp();
-    await new Promise((r) => setTimeout(r, 50));
-    let maxTilt = 0;
-    const stopAtt = gcs.watch('ATTITUDE', (a) => {
-      maxTilt = Math.max(maxTilt, Math.abs(a.roll), Math.abs(a.pitch));
-    });
-    const m = await setMode(gcs, 6);
-    assert.strictEqual(m.result, common.MavResult.ACCEPTED);
-    await gcs.waitFor('HEARTBEAT', (h) => h.customMode === custom(6), 3000, 'OFFBOARD');
-    await simWait(gcs, 8);
-    stopAtt();
-    t.diagnostic(`offboard: max tilt ${(maxTilt / DEG).toFixed(2)} deg, error ${dist(pos(gcs), target).toFixed(3)} m`);
-    assert.ok(maxTilt > 2 * DEG, `full-tilt tilts while it moves: ${(maxTilt / DEG).toFixed(2)} deg`);
-    assert.ok(dist(pos(gcs), target) < 0.3, `offboard position ${pos(gcs)}`);
-  }
+  sp();
+  await new Promise((r) => setTimeout(r, 50));
+  let maxTilt = 0;
+  const stopAtt = gcs.watch('ATTITUDE', (a) => {
+    maxTilt = Math.max(maxTilt, Math.abs(a.roll), Math.abs(a.pitch));
+  });
+  const m = await setMode(gcs, 6);
+  assert.strictEqual(m.result, common.MavResult.ACCEPTED);
+  await gcs.waitFor('HEARTBEAT', (h) => h.customMode === custom(6), 3000, 'OFFBOARD');
+  await simWait(gcs, 8);
+  stopAtt();
+  t.diagnostic(`offboard: max tilt ${(maxTilt / DEG).toFixed(2)} deg, error ${dist(pos(gcs), target).toFixed(3)} m`);
+  assert.ok(maxTilt > 2 * DEG, `full-tilt tilts while it moves: ${(maxTilt / DEG).toFixed(2)} deg`);
+  assert.ok(dist(pos(gcs), target) < 0.3, `offboard position ${pos(gcs)}`);
 });
 
 test('SET_ATTITUDE_TARGET in full-pose holds a 10 deg roll at a fixed position', async (t) => {
@@ -396,15 +394,13 @@ test('SET_ATTITUDE_TARGET in full-pose holds a 10 deg roll at a fixed position',
     gcs.send(m);
   };
   streamFn = send;
-  {
-    send();
-    await simWait(gcs, 6);
-    const a = gcs.last.ATTITUDE;
-    t.diagnostic(`full-pose: roll ${(a.roll / DEG).toFixed(2)} deg, pitch ${(a.pitch / DEG).toFixed(2)} deg, drift ${dist(pos(gcs), held).toFixed(3)} m`);
-    assert.ok(Math.abs(a.roll - 10 * DEG) < 1 * DEG, `roll ${(a.roll / DEG).toFixed(2)} deg`);
-    assert.ok(Math.abs(a.pitch) < 1 * DEG, `pitch ${(a.pitch / DEG).toFixed(2)} deg`);
-    assert.ok(dist(pos(gcs), held) < 0.3, `position ${pos(gcs)} vs ${held}`);
-  }
+  send();
+  await simWait(gcs, 6);
+  const a = gcs.last.ATTITUDE;
+  t.diagnostic(`full-pose: roll ${(a.roll / DEG).toFixed(2)} deg, pitch ${(a.pitch / DEG).toFixed(2)} deg, drift ${dist(pos(gcs), held).toFixed(3)} m`);
+  assert.ok(Math.abs(a.roll - 10 * DEG) < 1 * DEG, `roll ${(a.roll / DEG).toFixed(2)} deg`);
+  assert.ok(Math.abs(a.pitch) < 1 * DEG, `pitch ${(a.pitch / DEG).toFixed(2)} deg`);
+  assert.ok(dist(pos(gcs), held) < 0.3, `position ${pos(gcs)} vs ${held}`);
   assert.strictEqual(await setIntParam(gcs, 'FA_ATT_MODE', 2), 2);
 });
 
@@ -421,22 +417,20 @@ test('MANUAL_CONTROL moves the vehicle in Position mode', async (t) => {
     gcs.send(m);
   };
   streamFn = send;
-  {
-    send();
-    await new Promise((r) => setTimeout(r, 50));
-    const m = await setMode(gcs, 3);
-    assert.strictEqual(m.result, common.MavResult.ACCEPTED);
-    await gcs.waitFor('HEARTBEAT', (h) => h.customMode === custom(3), 3000, 'POSCTL');
-    const start = pos(gcs);
-    pitch = 600;
-    await simWait(gcs, 3);
-    pitch = 0;
-    await simWait(gcs, 3);
-    const moved = pos(gcs)[0] - start[0];
-    t.diagnostic(`manual: moved ${moved.toFixed(2)} m north`);
-    assert.ok(moved > 1, `moved north ${moved.toFixed(2)} m`);
-    assert.ok(Math.abs(pos(gcs)[2] - start[2]) < 0.5, 'altitude kept with the throttle centred');
-  }
+  send();
+  await new Promise((r) => setTimeout(r, 50));
+  const m = await setMode(gcs, 3);
+  assert.strictEqual(m.result, common.MavResult.ACCEPTED);
+  await gcs.waitFor('HEARTBEAT', (h) => h.customMode === custom(3), 3000, 'POSCTL');
+  const start = pos(gcs);
+  pitch = 600;
+  await simWait(gcs, 3);
+  pitch = 0;
+  await simWait(gcs, 3);
+  const moved = pos(gcs)[0] - start[0];
+  t.diagnostic(`manual: moved ${moved.toFixed(2)} m north`);
+  assert.ok(moved > 1, `moved north ${moved.toFixed(2)} m`);
+  assert.ok(Math.abs(pos(gcs)[2] - start[2]) < 0.5, 'altitude kept with the throttle centred');
   const zBefore = pos(gcs)[2];
   const hold = await setMode(gcs, 4, 3);
   assert.strictEqual(hold.result, common.MavResult.ACCEPTED);
