@@ -394,3 +394,25 @@ TEST(EveryStrategy, FliesPositionModeAndOffboard) {
     EXPECT_NEAR(last.position[2], -4.0, 0.1);
   }
 }
+
+// A mission from the ground: the takeoff item the scenario's takeoff_alt_m makes, a waypoint, the
+// landing item of land_at_end; it ends disarmed on the ground below the waypoint.
+TEST(MissionFromTheGround, TakesOffFliesLandsAndDisarms) {
+  const Flight f =
+      fly(parse("airframe: ../../airframes/paper_hexa.params\n"
+                "duration_s: 30\n"
+                "takeoff_alt_m: 3\n"
+                "land_at_end: true\n"
+                "mission: true\n"
+                "waypoints: {acceptance_m: 0.3, hold_s: 1, points: [[3, 0, -3, 0]]}\n"));
+  const auto& reached = f.result.summary.waypointReachedS();
+  ASSERT_EQ(reached.size(), 1u);
+  EXPECT_TRUE(reached[0].has_value());
+  double z_min = 0.0;
+  for (const auto& s : f.samples) z_min = std::min(z_min, s.position[2]);
+  EXPECT_NEAR(z_min, -3.0, 0.2);
+  const LogSample& last = f.samples.back();
+  EXPECT_FALSE(last.flying);
+  EXPECT_NEAR(last.position[0], 3.0, 0.2);
+  EXPECT_GT(last.position[2], -0.1);
+}
