@@ -742,6 +742,12 @@ void MavlinkServer::watchEvents(const FlightControllerOutput& out) {
   if (events_init_ && setpoint_invalid && !last_setpoint_invalid_) {
     statusText(kSevCritical, "Failsafe: setpoint refused, holding position");
   }
+  if (events_init_ && out.failsafe != last_failsafe_) {
+    statusText(out.failsafe != FailsafeReason::None ? kSevCritical : kSevInfo,
+               out.failsafe != FailsafeReason::None
+                   ? std::string("Failsafe: ") + toString(out.failsafe) + ", holding, then landing"
+                   : std::string("Failsafe cleared"));
+  }
   if (events_init_ && param_rejected && !last_param_rejected_) {
     statusText(kSevWarning, std::string("Parameters refused: ") + out.param_message);
   }
@@ -750,6 +756,7 @@ void MavlinkServer::watchEvents(const FlightControllerOutput& out) {
   last_guard_ = guard;
   last_setpoint_invalid_ = setpoint_invalid;
   last_param_rejected_ = param_rejected;
+  last_failsafe_ = out.failsafe;
 }
 
 void MavlinkServer::afterControl(double t, const FlightControllerOutput& out) {
