@@ -107,7 +107,6 @@ class MavlinkServer {
   bool last_setpoint_invalid_{false};
   bool last_param_rejected_{false};
   FailsafeReason last_failsafe_{FailsafeReason::None};
-  int last_mission_reported_{-1};
   std::string error_;
 };
 
