@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "ModeInputs.hpp"
 #include "ReplayRecorder.hpp"
 #include "SampleBuilder.hpp"
 
@@ -143,9 +144,12 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   SitlVehicle vehicle;
   std::string why;
   ReplayRecorder recorder;
+  // A mission takes off by itself (AUTO_MISSION started on the ground).
+  ModeInputs inputs(sc);
   if (!vehicle.setUp(sc, variant, opt, why) ||
       (!opt.record.empty() && !recorder.open(opt.record, vehicle.parameters(), why)) ||
-      !vehicle.launch(sc.initial_in_air, why)) {
+      !vehicle.launch(sc.initial_in_air, !sc.mission, why) ||
+      !inputs.start(vehicle.controller(), why)) {
     res.error = why;
     return res;
   }
@@ -171,6 +175,7 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   res.summary.setWaypointCount(sc.waypoints.size());
   Sequencer sequencer(sc);
   FlightController& fc = vehicle.controller();
+  int mission_reached = -1;
 
   // ---- lockstep flight --------------------------------------------------------------------------
   const double dt = SitlVehicle::kDt;
@@ -179,8 +184,14 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
       std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (sc.log_rate_hz * dt))));
   auto last_progress = wall_start;
   auto logSample = [&](const FlightControllerOutput& out) {
+    const ScenarioWaypoint* target = sequencer.target();
+    int target_index = sequencer.targetIndex();
+    if (sc.mission) {  // the waypoint the mission flies to
+      target_index = inputs.waypointOfItem(out.mission_current);
+      target = target_index >= 0 ? &sc.waypoints[static_cast<size_t>(target_index)] : nullptr;
+    }
     const LogSample s = buildLogSample(vehicle.timeUs(), truthOf(vehicle.simulator()), fc.state(),
-                                       out, sequencer.target(), sequencer.targetIndex());
+                                       out, target, target_index);
     res.summary.add(s);
     if (opt.on_sample) {
       opt.on_sample(s);
@@ -191,11 +202,13 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
   for (uint64_t k = 0; k <= steps; ++k) {
     const double t = vehicle.time();
 
+    // In mission mode the navigator sequences the waypoints; the sequencer only the changes.
     const SequencerStep step = sequencer.update(t, vehicle.simulator().state().position,
-                                                fc.state() == FlightState::Flying);
+                                                !sc.mission && fc.state() == FlightState::Flying);
     if (!applySequencerStep(step, sequencer, sc.path, t, vehicle, writer, res.summary, why)) {
       return abort(why);
     }
+    inputs.update(vehicle.timeUs(), fc, res.notes);
 
     const FlightControllerOutput& out = vehicle.control();
     if (recorder.isOpen()) {  // (the inputs of this update, in the order they reached it)
@@ -207,6 +220,15 @@ RunResult runScenario(const Scenario& sc, const ScenarioVariant* variant, const 
         recorder.land();
       }
       recorder.update(vehicle.timeUs(), vehicle.lastEstimate());
+    }
+    if (sc.mission && out.mission_reached != mission_reached) {
+      mission_reached = out.mission_reached;
+      const int w = inputs.waypointOfItem(mission_reached);
+      if (w >= 0 && (!res.summary.waypointReached(static_cast<size_t>(w), t) ||
+                     !writer.waypointReached(static_cast<size_t>(w), vehicle.timeUs(), why))) {
+        return abort(why.empty() ? "waypoint " + std::to_string(w) + " is not in the summary"
+                                 : why);
+      }
     }
     if (!reportDeferredChanges(out, t, vehicle, writer, res.summary, why)) {
       return abort(why);

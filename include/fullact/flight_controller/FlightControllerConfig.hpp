@@ -9,6 +9,8 @@
 #include "fullact/commander/Commander.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
 #include "fullact/failure_detector/FailureDetector.hpp"
+#include "fullact/flight_tasks/FlightModeManager.hpp"
+#include "fullact/navigator/Navigator.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "fullact/position_control/PositionControl.hpp"
 #include "fullact/rate_control/RateControl.hpp"
@@ -38,6 +40,8 @@ struct FlightControllerConfig {
   ControlAllocatorParams allocation;
   CommanderParams commander;
   FailureDetectorParams failure_detector;
+  NavigatorParams navigator;
+  FlightTasksParams tasks;
 
   // The first refusal of any part, its message naming the parameter.
   Result validate() const;

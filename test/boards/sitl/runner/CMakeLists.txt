@@ -11,3 +11,6 @@ fullact_add_test(test_sitl_runner_parts SOURCES test_setup.cpp test_sequencer.cp
 # Flight envelope protection, closed loop: guard, anti-windup, bounded push (docs/strategies.md).
 fullact_add_test(test_sitl_envelope SOURCES test_envelope.cpp LIBS fullact_sitl_runner
                  LABELS closed_loop)
+# Flights in the flight modes (mission, Position mode with sticks, offboard, failsafes).
+fullact_add_test(test_sitl_modes SOURCES test_modes.cpp LIBS fullact_sitl_runner
+                 LABELS closed_loop)
