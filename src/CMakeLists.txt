@@ -96,6 +96,7 @@ fullact_add_module(commander
 fullact_add_module(flight_controller
   SOURCES flight_controller/FlightController.cpp flight_controller/FlightControllerModes.cpp
           flight_controller/FlightControllerConfig.cpp flight_controller/LoopTimer.cpp
+          flight_controller/FlightControllerFailures.cpp
   DEPENDS parameters lateral_limit position_control attitude_setpoint thrust_setpoint
           attitude_control rate_control control_allocation commander derivative_estimator
           failure_detector navigator flight_tasks)

@@ -123,16 +123,6 @@ void FlightController::disarm() {
   idleOutput(true);
 }
 
-Result FlightController::setFailedRotors(uint32_t mask) {
-  Result r = initialized_ ? airframe_.setFailedRotors(mask)
-                          : Result::failure("rotor failure refused: not initialized");
-  if (r) {
-    r = allocator_.setEffectiveness(airframe_.effectiveness());
-    attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
-  }
-  return r;
-}
-
 void FlightController::resetControllers() {
   position_control_.resetIntegral();
   rate_control_.resetIntegral();
@@ -255,10 +245,7 @@ const FlightControllerOutput& FlightController::update(uint64_t time_us,
     (void)applyParameters();  // a refusal is reported through kFcParamRejected
   }
   uint32_t flags = out_.flags & static_cast<uint32_t>(kFcParamRejected);
-  if (const uint32_t d = failure_detector_.update(time_us); d != detected_failures_) {
-    if (setFailedRotors(d)) detected_failures_ = d;  // (refused: a bit past the rotor count)
-  }
-  if (failedRotors() != 0u) flags |= kFcRotorFailed;
+  if (updateFailures(time_us)) flags |= kFcRotorFailed;
   if (!airframe_.step()) flags |= kFcLimitRebuilding;  // (one LP at most)
   if (!initialized_) flags |= kFcNotInitialized;
   if (effectiveness().valid() && !effectiveness().fullyActuated()) flags |= kFcUnderactuated;

@@ -67,7 +67,9 @@ void BM_Setpoint(benchmark::State& state) {
   const auto att_mode = static_cast<AttitudeStrategy>(state.range(0));
   const auto thr_mode = static_cast<ThrustStrategy>(state.range(1));
   const LateralThrustLimit limit = makeLimit(state.range(2) != 0);
+  const bool guard = state.range(3) != 0;
   AttitudeSetpointParams ap;
+  ap.guard = guard;
   ap.strategy = att_mode;
   ap.tilt_angle = 0.13f;
   ap.tilt_direction = 0.5f;
@@ -99,16 +101,21 @@ void BM_Setpoint(benchmark::State& state) {
     i = (i + 1) & (kInputs - 1);
   }
   state.SetLabel(std::string(toString(att_mode)) + "+" + toString(thr_mode) +
-                 (state.range(2) ? " table" : " const"));
+                 (state.range(2) ? " table" : " const") + (guard ? "" : " FA_GUARD=0"));
 }
 
 void Args(benchmark::internal::Benchmark* b) {
   for (int table = 0; table < 2; ++table) {
     for (int a = 0; a < kAttitudeStrategyCount; ++a) {
       for (int t = 0; t < kThrustStrategyCount; ++t) {
-        b->Args({a, t, table});
+        b->Args({a, t, table, 1});
       }
     }
+  }
+  // The feasibility guard's cost: the strategies it applies to, table path, guard off (with the
+  // default on above, side by side in one run).
+  for (int a = static_cast<int>(AttitudeStrategy::ZeroTilt); a < kAttitudeStrategyCount; ++a) {
+    b->Args({a, static_cast<int>(ThrustStrategy::KeepVertical), 1, 0});
   }
 }
 

@@ -180,6 +180,8 @@ class FlightController {
  private:
   Result applyParameters();
   Result applyGeometry(bool in_one_go);
+  // The detector's confirmed mask applied when it changed; true while a rotor is out.
+  bool updateFailures(uint64_t time_us);
   void runPosition(float dt, const VehicleState& state);
   NavigatorInput navigatorInput(const VehicleState& state, float yaw) const;
   void publishStatus();
