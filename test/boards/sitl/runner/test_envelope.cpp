@@ -9,41 +9,24 @@
 #include <string>
 
 #include "SitlRunner.hpp"
+#include "flights.hpp"
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/control_allocation/ActuatorEffectivenessRotors.hpp"
 #include "param_file.hpp"
 
 using namespace fullact::sitl;
+using fullact::sitl::test::Flight;
+using fullact::sitl::test::fly;
+
+namespace {
+
+Scenario scenario(const std::string& yaml) { return test::inlineScenario(yaml); }
+
+}  // namespace
 
 namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
-
-// A scenario written inline; airframe paths are relative to the shipped scenarios' folder.
-Scenario scenario(const std::string& yaml) {
-  Scenario sc;
-  std::string error;
-  const std::string dir = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios";
-  EXPECT_TRUE(
-      parseScenario(yaml, "inline.yaml", dir, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR)))
-      << error;
-  return sc;
-}
-
-struct Flight {
-  RunResult result;
-  std::vector<LogSample> samples;
-};
-
-Flight fly(const Scenario& sc, std::vector<std::pair<std::string, double>> overrides = {}) {
-  Flight f;
-  RunOptions opt;
-  opt.overrides = std::move(overrides);
-  opt.on_sample = [&f](const LogSample& s) { f.samples.push_back(s); };
-  f.result = runScenario(sc, nullptr, opt);
-  EXPECT_TRUE(f.result.ok) << f.result.error;
-  return f;
-}
 
 double hspeed(const LogSample& s) { return std::hypot(s.velocity[0], s.velocity[1]); }
 double dist(const std::array<double, 3>& a, const std::array<double, 3>& b) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "SitlRunner.hpp"
+#include "flights.hpp"
 #include "fullact/motion_planning/PositionSmoothing.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "param_file.hpp"
@@ -17,49 +18,16 @@ using fullact::NavState;
 
 namespace {
 
+using test::Flight;
+using test::fly;
+Scenario parse(const std::string& yaml) { return test::inlineScenario(yaml); }
+Scenario shipped(const std::string& name) { return test::shippedScenario(name); }
+const ScenarioVariant* variant(const Scenario& sc, const std::string& label) {
+  return test::variantOf(sc, label);
+}
+
 constexpr double kRadToDeg = 57.29577951308232;
 constexpr double kG = 9.80665;
-
-struct Flight {
-  RunResult result;
-  std::vector<LogSample> samples;
-};
-
-Flight fly(const Scenario& sc, const ScenarioVariant* v = nullptr) {
-  Flight f;
-  RunOptions opt;
-  opt.on_sample = [&f](const LogSample& s) { f.samples.push_back(s); };
-  f.result = runScenario(sc, v, opt);
-  EXPECT_TRUE(f.result.ok) << f.result.error;
-  return f;
-}
-
-Scenario parse(const std::string& yaml) {
-  Scenario sc;
-  std::string error;
-  const std::string dir = std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios";
-  EXPECT_TRUE(
-      parseScenario(yaml, "inline.yaml", dir, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR)))
-      << error;
-  return sc;
-}
-
-Scenario shipped(const std::string& name) {
-  Scenario sc;
-  std::string error;
-  const std::string path =
-      std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" + name + ".yaml";
-  EXPECT_TRUE(loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) << error;
-  return sc;
-}
-
-const ScenarioVariant* variant(const Scenario& sc, const std::string& label) {
-  for (const auto& v : sc.variants) {
-    if (v.label == label) return &v;
-  }
-  ADD_FAILURE() << "no variant " << label;
-  return nullptr;
-}
 
 float param(fullact::ParamId id) {
   fullact::ParameterStore store;

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "SitlRunner.hpp"
+#include "flights.hpp"
 #include "fullact/parameters/Parameters.hpp"
 #include "param_file.hpp"
 
@@ -19,43 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kRadToDeg = 57.29577951308232;
-
-Scenario shipped(const std::string& name) {
-  Scenario sc;
-  std::string error;
-  const std::string path =
-      std::string(FULLACT_SOURCE_DIR) + "/boards/sitl/scenarios/" + name + ".yaml";
-  EXPECT_TRUE(loadScenario(path, sc, error, scenarioLoadOptions(FULLACT_SOURCE_DIR))) << error;
-  return sc;
-}
-
+using test::Flight;
+using test::fly;
+Scenario shipped(const std::string& name) { return test::shippedScenario(name); }
 const ScenarioVariant* variant(const Scenario& sc, const std::string& label) {
-  for (const auto& v : sc.variants) {
-    if (v.label == label) {
-      return &v;
-    }
-  }
-  ADD_FAILURE() << "no variant " << label;
-  return nullptr;
+  return test::variantOf(sc, label);
 }
 
-struct Flight {
-  RunResult result;
-  std::vector<LogSample> samples;
-};
-
-Flight fly(const Scenario& sc, const ScenarioVariant* v,
-           std::vector<std::pair<std::string, double>> overrides = {}) {
-  Flight f;
-  RunOptions opt;
-  opt.overrides = std::move(overrides);
-  opt.on_sample = [&f](const LogSample& s) { f.samples.push_back(s); };
-  f.result = runScenario(sc, v, opt);
-  EXPECT_TRUE(f.result.ok) << f.result.error;
-  EXPECT_FALSE(f.result.summary.anyNonfinite());
-  return f;
-}
+constexpr double kRadToDeg = 57.29577951308232;
 
 double wrapDeg(double a) {
   a = std::fmod(a + 180.0, 360.0);
