@@ -6,7 +6,7 @@ namespace {
 Vec3 horizontal(const Vec3& v) { return Vec3(v.x(), v.y(), 0.f); }
 }  // namespace
 
-Result FlightTaskManualPosition::setParams(const ManualTaskParams& params) {
+Result FlightTaskManualBase::setParams(const ManualTaskParams& params) {
   const Result r = params.validate();
   if (r) {
     params_ = params;
@@ -52,14 +52,6 @@ TrajectorySetpoint FlightTaskManualPosition::update(float dt, const FlightTaskSt
   return sp;
 }
 
-Result FlightTaskManualAltitude::setParams(const ManualTaskParams& params) {
-  const Result r = params.validate();
-  if (r) {
-    params_ = params;
-  }
-  return r;
-}
-
 void FlightTaskManualAltitude::activate(const FlightTaskState& state) {
   altitude_.reset(state.position.z(), state.velocity.z());
   yaw_.reset(state.yaw);
@@ -73,14 +65,6 @@ TrajectorySetpoint FlightTaskManualAltitude::update(float dt, const FlightTaskSt
   altitude_.update(dt, sticks_.throttle, state.position.z(), params_, sp);
   yaw_.update(dt, sticks_.yaw, params_, sp);
   return sp;
-}
-
-Result FlightTaskManualStabilized::setParams(const ManualTaskParams& params) {
-  const Result r = params.validate();
-  if (r) {
-    params_ = params;
-  }
-  return r;
 }
 
 void FlightTaskManualStabilized::activate(const FlightTaskState& state) { yaw_.reset(state.yaw); }

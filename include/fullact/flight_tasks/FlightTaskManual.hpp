@@ -9,20 +9,28 @@
 
 namespace fullact {
 
+// What every manual task holds: its parameters (refused ones leave the previous in force) and the
+// latest sticks.
+class FlightTaskManualBase {
+ public:
+  Result setParams(const ManualTaskParams& params);
+  void setSticks(const ManualControlSetpoint& sticks) { sticks_ = sticks; }
+
+ protected:
+  ManualTaskParams params_{};
+  ManualControlSetpoint sticks_{};
+};
+
 // POSCTL. Sticks give a horizontal velocity up to MPC_VEL_MANUAL (dead zone MPC_HOLD_DZ, curve
 // MPC_XY_MAN_EXPO), smoothed within MPC_ACC_HOR_MAX and MPC_JERK_MAX; the throttle a climb rate
 // (StickAltitude); the yaw stick a yaw rate (StickYaw). Centred sticks brake along the smoothed
 // trajectory and hold the position where it stops (its position is the setpoint while braking).
-class FlightTaskManualPosition {
+class FlightTaskManualPosition : public FlightTaskManualBase {
  public:
-  Result setParams(const ManualTaskParams& params);
-  void setSticks(const ManualControlSetpoint& sticks) { sticks_ = sticks; }
   void activate(const FlightTaskState& state);
   TrajectorySetpoint update(float dt, const FlightTaskState& state);
 
  private:
-  ManualTaskParams params_{};
-  ManualControlSetpoint sticks_{};
   Motion3D xy_{};  // the smoothed horizontal motion (z unused)
   StickAltitude altitude_{};
   StickYaw yaw_{};
@@ -30,16 +38,12 @@ class FlightTaskManualPosition {
 
 // ALTCTL. Sticks give a horizontal acceleration (stickAcceleration, MPC_MAN_TILT_MAX) with neither
 // velocity nor position held; throttle and yaw as in Position mode.
-class FlightTaskManualAltitude {
+class FlightTaskManualAltitude : public FlightTaskManualBase {
  public:
-  Result setParams(const ManualTaskParams& params);
-  void setSticks(const ManualControlSetpoint& sticks) { sticks_ = sticks; }
   void activate(const FlightTaskState& state);
   TrajectorySetpoint update(float dt, const FlightTaskState& state);
 
  private:
-  ManualTaskParams params_{};
-  ManualControlSetpoint sticks_{};
   StickAltitude altitude_{};
   StickYaw yaw_{};
 };
@@ -48,10 +52,8 @@ class FlightTaskManualAltitude {
 // Altitude mode, the throttle the vertical thrust directly: MPC_MANTHR_MIN at the bottom, the hover
 // thrust at the centre, MPC_THR_MAX at the top (linear in each half, PX4's "rescale to hover"),
 // expressed as the vertical acceleration that thrust gives at hover.
-class FlightTaskManualStabilized {
+class FlightTaskManualStabilized : public FlightTaskManualBase {
  public:
-  Result setParams(const ManualTaskParams& params);
-  void setSticks(const ManualControlSetpoint& sticks) { sticks_ = sticks; }
   void activate(const FlightTaskState& state);
   TrajectorySetpoint update(float dt, const FlightTaskState& state);
 
@@ -59,8 +61,6 @@ class FlightTaskManualStabilized {
   static float thrustOfThrottle(float throttle, const ManualTaskParams& p);
 
  private:
-  ManualTaskParams params_{};
-  ManualControlSetpoint sticks_{};
   StickYaw yaw_{};
 };
 
