@@ -78,3 +78,16 @@ fullact_add_fuzzer(params SOURCE fuzz_params.cpp LIBS fullact_board_common
                    COVERS fullact_board_common fullact_parameters SEEDS boards/airframes)
 fullact_add_fuzzer(eval SOURCE fuzz_eval.cpp LIBS fullact_eval_core
                    COVERS fullact_eval_core fullact_board_common SEEDS test/fuzz/seeds/eval)
+fullact_add_fuzzer(mavlink SOURCE fuzz_mavlink.cpp LIBS fullact_sitl_mavlink
+                   COVERS fullact_mavlink fullact_sitl_mavlink SEEDS test/fuzz/seeds/mavlink)
+# The MAVLink seeds are written by make_mavlink_seeds (sessions built with the codec); the test
+# fails when the committed ones are not what it writes (run it into test/fuzz/seeds/mavlink).
+add_executable(make_mavlink_seeds make_mavlink_seeds.cpp)
+target_link_libraries(make_mavlink_seeds PRIVATE fullact_mavlink)
+target_compile_options(make_mavlink_seeds PRIVATE ${FULLACT_WARNINGS})
+add_test(NAME fuzz_seeds_mavlink_current
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_mavlink_seeds>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mavlink_seeds
+                 -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/seeds/mavlink
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_seeds.cmake)
+set_tests_properties(fuzz_seeds_mavlink_current PROPERTIES LABELS "fuzz_replay")

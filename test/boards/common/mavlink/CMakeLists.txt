@@ -2,19 +2,8 @@
 fullact_add_test(test_mavlink_codec SOURCES test_mavlink_codec.cpp LIBRARY fullact_mavlink
   LABELS mavlink)
 
-# libFuzzer target for the parser (clang only, FULLACT_FUZZ): built with the sanitizers when they
-# are on; a short bounded smoke run is a ctest. Longer runs: build/asan/.../fuzz_mavlink_parser
-# -max_total_time=600.
-option(FULLACT_FUZZ "Build the libFuzzer targets (clang only)" ON)
-if(FULLACT_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  add_executable(fuzz_mavlink_parser fuzz_parser.cpp)
-  target_link_libraries(fuzz_mavlink_parser PRIVATE fullact_mavlink)
-  target_compile_options(fuzz_mavlink_parser PRIVATE ${FULLACT_WARNINGS} -fsanitize=fuzzer)
-  target_link_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer)
-  add_test(NAME mavlink_parser_fuzz_smoke
-    COMMAND fuzz_mavlink_parser -runs=200000 -max_len=4096 -seed=1)
-  set_tests_properties(mavlink_parser_fuzz_smoke PROPERTIES LABELS "mavlink;fuzz" TIMEOUT 120)
-endif()
+# The parser is fuzzed, with the server behind it, by test/fuzz/fuzz_mavlink.cpp (docs/design.md,
+# "Fuzzing").
 
 # The codec's layouts against mavlink-mappings (npm, pinned), installed into the build tree by a
 # ctest fixture as the ULog cross-check is; needs node, npm and the npm registry (`ctest -L node`).

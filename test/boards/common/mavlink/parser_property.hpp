@@ -1,12 +1,14 @@
 // The parser's contract on arbitrary bytes, shared by the libFuzzer target and the bounded random
-// test: it never reads or writes outside its buffers (the sanitizers watch), and every frame it
-// accepts is a known message that re-encodes to a frame the parser accepts with the same payload.
+// test: it never reads or writes outside its buffers (the sanitizers watch), every frame it
+// accepts is a known message that re-encodes to a frame the parser accepts with the same payload,
+// and the frames do not depend on how the bytes arrive (in uneven chunks or all at once).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "Codec.hpp"
 
@@ -16,12 +18,13 @@ namespace fullact::mavlink::test {
 inline size_t checkParserOn(const uint8_t* data, size_t n) {
   Parser parser;
   size_t accepted = 0;
+  std::vector<Frame> chunked;
   // Uneven chunks: a frame split anywhere must still be found.
   size_t pos = 0;
   size_t chunk = 1;
   while (pos < n) {
     const size_t len = chunk < n - pos ? chunk : n - pos;
-    parser.parse(data + pos, len, [&accepted](const Frame& f) {
+    parser.parse(data + pos, len, [&accepted, &chunked](const Frame& f) {
       const MessageInfo* info = findMessage(f.msgid);
       if (info == nullptr) {
         std::abort();
@@ -41,9 +44,21 @@ inline size_t checkParserOn(const uint8_t* data, size_t n) {
         std::abort();
       }
       ++accepted;
+      chunked.push_back(f);
     });
     pos += len;
     chunk = chunk % 7 + 1 + (data[pos - 1] & 0x3F);
+  }
+  Parser whole;
+  size_t k = 0;
+  whole.parse(data, n, [&](const Frame& f) {
+    if (k >= chunked.size() || f.msgid != chunked[k].msgid || f.payload != chunked[k].payload) {
+      std::abort();
+    }
+    ++k;
+  });
+  if (k != chunked.size()) {
+    std::abort();
   }
   return accepted;
 }
