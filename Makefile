@@ -9,6 +9,9 @@ MAKEFLAGS += --no-print-directory
 JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
+# The sanitizer build optimizes less and keeps only line tables: about a third less compile time,
+# and the reports still name file and line.
+ASAN_OPT  ?= -O1 -gline-tables-only -DNDEBUG
 CMAKE_GEN ?= -G "Unix Makefiles"
 
 .PHONY: all deps configure build test test-release test-asan fuzz bench sitl eval docs format clean \
@@ -32,6 +35,7 @@ test-release: build firmware-build
 
 $(ASAN)/CMakeCache.txt:
 	@CC=clang CXX=clang++ cmake -S . -B $(ASAN) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" \
 	  -DFULLACT_SANITIZE=ON -DFULLACT_BUILD_BENCH=OFF >/dev/null
 
 test-asan: deps $(ASAN)/CMakeCache.txt

@@ -28,6 +28,41 @@ function(fullact_add_test name)
                        PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
+# The checked copy of the library: the same sources built again for the checks that only compile
+# flags can make, linked by the tests that need them (not in the sanitizer build, which checks
+# memory instead):
+# - Eigen's run-time heap guard (EIGEN_RUNTIME_NO_MALLOC acts only in code compiled with it), with
+#   Eigen's assertions sent to a handler that reports and aborts (support/eigen_heap_guard.hpp,
+#   force-included), since NDEBUG would compile assert() out: test_flight_controller_heap;
+# - fused multiply-add contraction everywhere (-mfma -ffp-contract=fast) where the CPU has FMA, as
+#   GCC contracts on ARM: the firmware replay's FirmwareReplay.HostFmaAgreesWithHost.
+if(NOT FULLACT_SANITIZE)
+  file(GLOB_RECURSE checked_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+  add_library(fullact_checked STATIC ${checked_sources} support/eigen_heap_guard.cpp)
+  target_include_directories(fullact_checked PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fullact_checked PUBLIC Eigen3::Eigen)
+  target_compile_definitions(fullact_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(fullact_checked
+                         PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_heap_guard.hpp
+                         PRIVATE ${FULLACT_LIBRARY_OPTIONS})
+  file(READ /proc/cpuinfo cpuinfo LIMIT 20000)
+  set(FULLACT_CHECKED_FMA OFF)
+  if(cpuinfo MATCHES "flags[^\n]* fma[ \n]" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set(FULLACT_CHECKED_FMA ON)
+    # PUBLIC: -mfma brings AVX, which changes Eigen's alignment, so every translation unit that
+    # shares the library's types must be compiled with it too.
+    target_compile_options(fullact_checked PUBLIC -mfma -ffp-contract=fast)
+  endif()
+  # The same parameter table as the ordinary library (the board's parameters included).
+  get_target_property(board_param_defs fullact_parameters INTERFACE_COMPILE_DEFINITIONS)
+  get_target_property(board_param_dirs fullact_parameters INTERFACE_INCLUDE_DIRECTORIES)
+  if(board_param_defs)
+    target_compile_definitions(fullact_checked PUBLIC ${board_param_defs})
+  endif()
+  target_include_directories(fullact_checked PUBLIC ${board_param_dirs})
+endif()
+
 add_subdirectory(lateral_limit)
 add_subdirectory(attitude_setpoint)
 add_subdirectory(thrust_setpoint)
@@ -64,8 +99,8 @@ add_test(NAME install_downstream_find_package
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_downstream.cmake)
 set_tests_properties(install_downstream_find_package PROPERTIES LABELS "install;no_sanitize" TIMEOUT 300)
 
-# Every C++ file follows .clang-format (`make format` applies it). Also under the sanitizers' build:
-# it only runs clang-format.
+# Every C++ file follows .clang-format (`make format` applies it). Once: the sanitizer build would
+# only run clang-format again.
 add_test(NAME format_check
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
-set_tests_properties(format_check PROPERTIES LABELS "format")
+set_tests_properties(format_check PROPERTIES LABELS "format;no_sanitize")

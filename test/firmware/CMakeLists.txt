@@ -41,22 +41,14 @@ else()
   message(STATUS "firmware replay check skipped: arm-none-eabi-g++ or qemu-system-arm missing (make deps)")
 endif()
 
-# The host library again, with fused multiply-add contraction everywhere.
-file(READ /proc/cpuinfo cpuinfo LIMIT 20000)
-if(cpuinfo MATCHES "flags[^\n]* fma[ \n]" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  file(GLOB_RECURSE lib_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-  add_executable(fullact_replay_host_fma ${lib_sources} ${PROJECT_SOURCE_DIR}/boards/replay/Replay.cpp
+# The host replay again over the checked copy of the library (test/CMakeLists.txt), which is built
+# with fused multiply-add contraction everywhere when the CPU has FMA.
+if(TARGET fullact_checked AND FULLACT_CHECKED_FMA)
+  add_executable(fullact_replay_host_fma ${PROJECT_SOURCE_DIR}/boards/replay/Replay.cpp
                  ${PROJECT_SOURCE_DIR}/boards/replay/host_replay.cpp)
-  target_include_directories(fullact_replay_host_fma PRIVATE ${PROJECT_SOURCE_DIR}/include
-                             ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/boards/replay)
-  target_link_libraries(fullact_replay_host_fma PRIVATE Eigen3::Eigen)
-  target_compile_options(fullact_replay_host_fma PRIVATE -mfma -ffp-contract=fast ${FULLACT_WARNINGS})
-  get_target_property(board_param_defs fullact_parameters INTERFACE_COMPILE_DEFINITIONS)
-  get_target_property(board_param_dirs fullact_parameters INTERFACE_INCLUDE_DIRECTORIES)
-  if(board_param_defs)
-    target_compile_definitions(fullact_replay_host_fma PRIVATE ${board_param_defs})
-  endif()
-  target_include_directories(fullact_replay_host_fma PRIVATE ${board_param_dirs})
+  target_include_directories(fullact_replay_host_fma PRIVATE ${PROJECT_SOURCE_DIR}/boards/replay)
+  target_link_libraries(fullact_replay_host_fma PRIVATE fullact_checked)
+  target_compile_options(fullact_replay_host_fma PRIVATE ${FULLACT_WARNINGS})
   foreach(m 0 1 2)
     add_test(NAME FirmwareReplay.HostFmaAgreesWithHost.Method${m}
       COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:fullact_replay_host>

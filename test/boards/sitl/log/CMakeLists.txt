@@ -34,7 +34,7 @@ else()
 endif()
 
 # The plot script (boards/sitl/plot/plot_flight.py) on a synthetic log, with Debian's python3 and its
-# numpy/matplotlib (not a virtualenv's python).
+# numpy/matplotlib (not a virtualenv's python). Python's work: once, not again in the sanitizer build.
 add_executable(write_synthetic_log write_synthetic_log.cpp)
 target_link_libraries(write_synthetic_log PRIVATE fullact_sitl_log)
 target_compile_options(write_synthetic_log PRIVATE ${FULLACT_WARNINGS})
@@ -46,12 +46,13 @@ endif()
 if(FULLACT_SYSTEM_PYTHON AND fullact_have_mpl EQUAL 0)
   set(plot_work ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
   add_test(NAME sitl_plot_synthetic_log COMMAND write_synthetic_log ${plot_work} 500)
-  set_tests_properties(sitl_plot_synthetic_log PROPERTIES FIXTURES_SETUP sitl_plot_log LABELS python)
+  set_tests_properties(sitl_plot_synthetic_log PROPERTIES FIXTURES_SETUP sitl_plot_log
+    LABELS "python;no_sanitize")
   add_test(NAME sitl_plot_flight
     COMMAND ${FULLACT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_flight.py
             ${PROJECT_SOURCE_DIR}/boards/sitl/plot/plot_flight.py ${plot_work}/log.csv ${plot_work})
-  set_tests_properties(sitl_plot_flight PROPERTIES FIXTURES_REQUIRED sitl_plot_log LABELS python
-    TIMEOUT 300)
+  set_tests_properties(sitl_plot_flight PROPERTIES FIXTURES_REQUIRED sitl_plot_log
+    LABELS "python;no_sanitize" TIMEOUT 300)
 else()
   message(STATUS "/usr/bin/python3 with numpy and matplotlib not found: plot script test not built")
 endif()
