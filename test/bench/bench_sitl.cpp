@@ -41,7 +41,8 @@ void run(benchmark::State& state, bool files) {
   }
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
-  // Counter divided by the measured (CPU) time: simulated seconds per second of computation.
+  // Counter divided by the wall time (UseRealTime below): simulated seconds per second, as a user
+  // waits for them. The CPU column is the whole process's, the CSV writer's thread included.
   state.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.SetLabel(std::string(state.range(0) == 0 ? "paper_waypoints" : "zero_tilt_gusts") +
                  " FA_ATT_MODE=" + std::to_string(state.range(1)) + (files ? " with files" : ""));
@@ -57,9 +58,13 @@ BENCHMARK(BM_SitlRealTimeFactor)
     ->Args({0, 1})
     ->Args({0, 2})
     ->Args({1, 2})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SitlRealTimeFactorWithFiles)
     ->Args({0, 0})
     ->Args({0, 2})
     ->Args({1, 2})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);

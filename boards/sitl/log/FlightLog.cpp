@@ -2,9 +2,12 @@
 
 #include <cfloat>
 #include <charconv>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 namespace fullact::sitl {
 
@@ -178,6 +181,114 @@ struct FlightLog::Topics {
   int envelope{-1};
 };
 
+// The CSV writer: formats the samples' rows and writes them to the file, on its own thread. The
+// owner hands over batches of samples (add(), in order); the thread takes them in the same order,
+// so the bytes do not depend on the timing. At most kMaxBatches wait: a slower disk holds the
+// owner back instead of growing the queue.
+class FlightLog::CsvThread {
+ public:
+  static constexpr size_t kBatch = 64;       // samples per handover
+  static constexpr size_t kMaxBatches = 16;  // waiting at most
+
+  explicit CsvThread(board::OutputFile& file) : file_(file), thread_([this] { run(); }) {
+    batch_.reserve(kBatch);
+  }
+  ~CsvThread() { stop(true); }
+  CsvThread(const CsvThread&) = delete;
+  CsvThread& operator=(const CsvThread&) = delete;
+
+  // Queues a sample; false with the thread's first write error once it has one.
+  bool add(const LogSample& sample, std::string& error) {
+    batch_.push_back(sample);
+    return batch_.size() < kBatch || handOver(error);
+  }
+  // Hands over what is left, waits for every row to be written; false with the first write error.
+  bool finish(std::string& error) {
+    const bool handed = handOver(error);
+    stop(false);
+    if (!error_.empty()) {
+      error = error_;
+      return false;
+    }
+    return handed;
+  }
+
+ private:
+  bool handOver(std::string& error) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    space_.wait(lock, [this] { return queue_.size() < kMaxBatches || !error_.empty(); });
+    if (!error_.empty()) {
+      error = error_;
+      batch_.clear();
+      return false;
+    }
+    if (!batch_.empty()) {
+      queue_.push_back(std::move(batch_));
+      batch_ = {};
+      batch_.reserve(kBatch);
+      work_.notify_one();
+    }
+    return true;
+  }
+
+  // `drop`: the rows still queued are not written (the log is being abandoned).
+  void stop(bool drop) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stopping_) {
+        return;
+      }
+      stopping_ = true;
+      if (drop) {
+        queue_.clear();
+      }
+    }
+    work_.notify_one();
+    thread_.join();
+  }
+
+  void run() {
+    std::vector<CsvCell> cells;
+    std::string text;
+    for (;;) {
+      std::vector<LogSample> batch;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        work_.wait(lock, [this] { return !queue_.empty() || stopping_; });
+        if (queue_.empty()) {
+          return;  // stopping, everything written
+        }
+        batch = std::move(queue_.front());
+        queue_.erase(queue_.begin());
+      }
+      space_.notify_one();
+      text.clear();
+      for (const LogSample& s : batch) {
+        appendCsvRow(s, text, &cells);
+        text += '\n';
+      }
+      std::string why;
+      if (!file_.write(text, why)) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = why;
+        queue_.clear();
+        space_.notify_one();
+        return;
+      }
+    }
+  }
+
+  board::OutputFile& file_;
+  std::vector<LogSample> batch_;  // the owner's, filling
+  std::mutex mutex_;
+  std::condition_variable work_;   // a batch is queued, or stop
+  std::condition_variable space_;  // a batch was taken, or a write failed
+  std::vector<std::vector<LogSample>> queue_;
+  std::string error_;  // the thread's first write error
+  bool stopping_{false};
+  std::thread thread_;  // last: starts once everything above is constructed
+};
+
 FlightLog::FlightLog() = default;
 // A log never closed was not finished: its files go (OutputFile removes them).
 FlightLog::~FlightLog() = default;
@@ -245,7 +356,6 @@ bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
     return false;
   }
   samples_ = 0;
-  csv_cells_.clear();
   last_time_us_ = 0;
   has_csv_ = !options.csv_path.empty();
   bool ok = true;
@@ -263,6 +373,9 @@ bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
     abandon();
     return false;
   }
+  if (has_csv_) {
+    csv_thread_ = std::make_unique<CsvThread>(csv_);
+  }
   open_ = true;
   return true;
 }
@@ -276,6 +389,7 @@ bool FlightLog::drainUlog(std::string& error) {
 
 void FlightLog::abandon() {
   open_ = false;
+  csv_thread_.reset();  // stops the thread before its file goes
   csv_.abandon();
   ulog_file_.abandon();
   ulog_.reset();
@@ -456,13 +570,8 @@ bool FlightLog::write(const LogSample& sample, std::string& error) {
     error = "flight log: motor_count " + std::to_string(sample.motor_count) + " outside [0, 12]";
     return false;
   }
-  if (has_csv_) {
-    line_.clear();
-    appendCsvRow(sample, line_, &csv_cells_);
-    line_ += '\n';
-    if (!csv_.write(line_, error)) {
-      return false;
-    }
+  if (has_csv_ && !csv_thread_->add(sample, error)) {
+    return false;
   }
   if (ulog_ && !(writeUlog(sample, error) && drainUlog(error))) {
     return false;
@@ -499,7 +608,7 @@ bool FlightLog::close(std::string& error) {
     error = "flight log not open";
     return false;
   }
-  const bool csv_done = !has_csv_ || csv_.commit(error);
+  const bool csv_done = !has_csv_ || (csv_thread_->finish(error) && csv_.commit(error));
   const bool ok = csv_done && (!ulog_ || ulog_file_.commit(error));
   if (!ok && has_csv_ && csv_done) {
     // One file without the other is not a log of the run: remove the one renamed already.

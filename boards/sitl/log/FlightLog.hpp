@@ -6,8 +6,11 @@
 // NaN always as "nan"; the ULog holds only what the samples and options carry.
 //
 // Both files are written under temporary names ("<path>.part") through checked, buffered writes
-// (board::OutputFile): a write error is reported by the call that meets it, close() renames them
-// to their names, and a log abandoned (or destroyed) before close() leaves no file behind.
+// (board::OutputFile): close() renames them to their names, and a log abandoned (or destroyed)
+// before close() leaves no file behind. The CSV rows are formatted and written by a thread of
+// their own, as PX4's logger writes from its own task: the samples go to it in batches, in order,
+// so the bytes are those a single thread would write. A CSV write error is reported by the
+// write() that hands over the next batch, or by close(); a ULog error by the call that meets it.
 #pragma once
 
 #include <cstdint>
@@ -79,6 +82,7 @@ class FlightLog {
 
  private:
   struct Topics;
+  class CsvThread;
   bool openUlog(const FlightLogOptions& options, std::string& error);
   bool writeUlog(const LogSample& s, std::string& error);
   bool drainUlog(std::string& error);
@@ -87,9 +91,8 @@ class FlightLog {
   board::OutputFile ulog_file_;
   std::unique_ptr<UlogWriter> ulog_;
   std::unique_ptr<Topics> topics_;
-  UlogRow row_;       // reused for every topic and sample
-  std::string line_;  // reused for every CSV row
-  std::vector<CsvCell> csv_cells_;
+  std::unique_ptr<CsvThread> csv_thread_;
+  UlogRow row_;  // reused for every topic and sample
   bool open_{false};
   bool has_csv_{false};
   size_t samples_{0};

@@ -2,6 +2,10 @@
 // both files are byte-deterministic, bad input is refused, summary numbers are hand-computed.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <random>
@@ -249,6 +253,68 @@ TEST(FlightLog, CsvOnlyAndUlogOnly) {
   ulog_test::File f;
   ASSERT_TRUE(ulog_test::parse(ulog_test::readBytes(dir + "/only.ulg"), f, err)) << err;
   EXPECT_EQ(f.info.at("sys_name"), "FullAct SITL");
+}
+
+// The CSV is written by its own thread (FlightLog.hpp): every row arrives, in order, however many
+// batches and however the thread is scheduled, and the last partial batch too.
+TEST(FlightLog, CsvThreadWritesEveryRowInOrder) {
+  const std::string dir = log_test::tempDir("thread");
+  for (const int n : {0, 1, 63, 64, 65, 3000}) {
+    std::string err;
+    FlightLog log;
+    FlightLogOptions o;
+    o.csv_path = dir + "/rows.csv";
+    ASSERT_TRUE(log.open(o, err)) << err;
+    std::string expected;
+    for (int i = 0; i < n; ++i) {
+      LogSample s = synthetic(i % 50);
+      s.time_us = static_cast<uint64_t>(i) * 10'000u;
+      ASSERT_TRUE(log.write(s, err)) << err;
+      expected += FlightLog::csvRow(s) + '\n';
+    }
+    ASSERT_TRUE(log.close(err)) << err;
+    const std::string text = log_test::readText(o.csv_path);
+    ASSERT_GE(text.size(), expected.size());
+    EXPECT_EQ(text.substr(text.size() - expected.size()), expected) << n << " rows";
+    EXPECT_EQ(log_test::readCsv(o.csv_path).rows.size(), static_cast<size_t>(n));
+  }
+}
+
+// A CSV that cannot grow (the process's file size limit, as a full disk): a later write() and
+// close() say so with the file named, and no file is left. In a child process (the limit is the
+// process's). CSV only: with a ULog the limit may stop the ULog first, which is reported where
+// it happens.
+[[noreturn]] void logBeyondTheFileSizeLimit(const std::string& dir) {
+  std::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of a signal
+  rlimit limit{};
+  limit.rlim_cur = limit.rlim_max = 200'000;
+  setrlimit(RLIMIT_FSIZE, &limit);
+  FlightLog log;
+  FlightLogOptions o;
+  o.csv_path = dir + "/full.csv";
+  std::string err;
+  if (!log.open(o, err)) std::_Exit(2);
+  int written = 0;
+  for (; written < 100'000; ++written) {
+    LogSample s = synthetic(written % 50);
+    s.time_us = static_cast<uint64_t>(written) * 10'000u;
+    if (!log.write(s, err)) break;
+  }
+  // About 700 bytes a row: the limit is near row 290; the thread's queue and the file's buffer
+  // hold at most about 1200 rows more before the owner hears of it.
+  const bool early = written < 3000;
+  const bool named =
+      err.find(o.csv_path) != std::string::npos && err.find("File too large") != std::string::npos;
+  std::string close_err;
+  const bool refused = !log.close(close_err) && !close_err.empty();
+  namespace fs = std::filesystem;
+  const bool gone = !fs::exists(o.csv_path) && !fs::exists(o.csv_path + ".part");
+  std::_Exit(early && named && refused && gone ? 0 : 1);
+}
+
+TEST(FlightLog, ACsvWriteErrorStopsTheLogAndLeavesNoFile) {
+  const std::string dir = log_test::tempDir("full");
+  EXPECT_EXIT(logBeyondTheFileSizeLimit(dir), ::testing::ExitedWithCode(0), "");
 }
 
 TEST(Summary, HandComputedValues) {
