@@ -8,7 +8,14 @@ namespace {
 template <typename Row>
 float lerpAt(const Row& row, int j0, float f) {
   const auto j = static_cast<size_t>(j0);
-  return row[j] * (1.f - f) + row[j + 1] * f;
+  return static_cast<float>(row[j]) * (1.f - f) + static_cast<float>(row[j + 1]) * f;
+}
+
+bool validEntry(float v) { return std::isfinite(v) && v >= 0.f; }
+
+// The nearest code of `value` at `step` (value finite, >= 0, and at most kCodeMax steps).
+uint16_t encode(float value, float step) {
+  return static_cast<uint16_t>(static_cast<uint32_t>(value / step + 0.5f));
 }
 
 }  // namespace
@@ -23,55 +30,92 @@ Result LateralThrustLimit::setConstant(float lat_max) {
 }
 
 Result LateralThrustLimit::setTable(const Table& table) {
+  float largest = 0.f;
   for (const auto& row : table) {
     for (float v : row) {
-      if (!std::isfinite(v) || v < 0.f) {
+      if (!validEntry(v)) {
         return Result::failure("lateral thrust table entries must be finite and >= 0");
       }
+      largest = v > largest ? v : largest;
     }
   }
-  table_ = table;
+  // A fresh step for this table: every entry rounded once, to half a step.
+  step_ = kFirstStep;
+  while (largest > step_ * static_cast<float>(kCodeMax)) {
+    step_ *= 2.f;
+  }
+  for (size_t i = 0; i < table.size(); ++i) {
+    for (size_t j = 0; j < table[i].size(); ++j) {
+      codes_[i][j] = encode(table[i][j], step_);
+    }
+  }
   useTable();
   return Result::success();
+}
+
+void LateralThrustLimit::growStep(float value) {
+  int shift = 0;
+  float step = step_;
+  while (value > step * static_cast<float>(kCodeMax)) {
+    step *= 2.f;
+    ++shift;
+  }
+  if (shift == 0) {
+    return;
+  }
+  // Rounded to the nearest multiple of the new step (shift can exceed the code width: all 0).
+  for (auto& row : codes_) {
+    for (auto& c : row) {
+      c = shift >= 16 ? 0 : static_cast<uint16_t>((uint32_t{c} + (1u << (shift - 1))) >> shift);
+    }
+  }
+  step_ = step;
 }
 
 Result LateralThrustLimit::setEntry(int direction, int level, float value) {
   if (direction < 0 || direction >= kDirections || level < 0 || level >= kNormalLevels) {
     return Result::failure("lateral thrust table index out of range");
   }
-  if (!std::isfinite(value) || value < 0.f) {
+  if (!validEntry(value)) {
     return Result::failure("lateral thrust table entries must be finite and >= 0");
   }
-  table_[static_cast<size_t>(direction)][static_cast<size_t>(level)] = value;
+  growStep(value);
+  codes_[static_cast<size_t>(direction)][static_cast<size_t>(level)] = encode(value, step_);
   return Result::success();
+}
+
+float LateralThrustLimit::entry(int direction, int level) const {
+  if (direction < 0 || direction >= kDirections || level < 0 || level >= kNormalLevels) {
+    return 0.f;
+  }
+  return static_cast<float>(codes_[static_cast<size_t>(direction)][static_cast<size_t>(level)]) *
+         step_;
 }
 
 void LateralThrustLimit::useTable() {
   for (size_t j = 0; j < min_by_level_.size(); ++j) {
-    float m = table_[0][j];
-    for (const auto& row : table_) {
+    uint16_t m = codes_[0][j];
+    for (const auto& row : codes_) {
       m = row[j] < m ? row[j] : m;
     }
-    min_by_level_[j] = m;
+    min_by_level_[j] = static_cast<float>(m) * step_;
   }
   is_table_ = true;
 }
 
 float LateralThrustLimit::interpolateNormal(int dir_index, float normal_index) const {
-  const auto& row = table_[static_cast<size_t>(dir_index)];
+  const auto& row = codes_[static_cast<size_t>(dir_index)];
   const int j0 = static_cast<int>(normal_index);
   if (j0 >= kNormalLevels - 1) {
-    return row[kNormalLevels - 1];
+    return static_cast<float>(row[kNormalLevels - 1]);
   }
   return lerpAt(row, j0, normal_index - static_cast<float>(j0));
 }
 
-float LateralThrustLimit::maxLateral(float direction, float normal) const {
-  if (!is_table_) {
-    return constant_;
-  }
-  if (!std::isfinite(direction) || !std::isfinite(normal)) {
-    return 0.f;
+LateralThrustLimit::Direction LateralThrustLimit::locateAngle(float direction) const {
+  Direction out;
+  if (!std::isfinite(direction)) {
+    return out;  // Invalid: 0
   }
   const float step = 2.f * kPi / static_cast<float>(kDirections);
   // atan2 results need only one wrap; fmod is for arbitrary angles.
@@ -85,11 +129,35 @@ float LateralThrustLimit::maxLateral(float direction, float normal) const {
     i0 = 0;
     di = 0.f;
   }
-  const int i1 = (i0 + 1) % kDirections;
-  const float fd = di - static_cast<float>(i0);
+  out.i0 = i0;
+  out.i1 = (i0 + 1) % kDirections;
+  out.weight = di - static_cast<float>(i0);
+  out.kind = Direction::Kind::Grid;
+  return out;
+}
+
+float LateralThrustLimit::maxLateral(const Direction& direction, float normal) const {
+  if (!is_table_) {
+    return constant_;
+  }
+  if (direction.kind == Direction::Kind::MinOverDirections) {
+    return minOverDirections(normal);
+  }
+  if (direction.kind != Direction::Kind::Grid || !std::isfinite(normal)) {
+    return 0.f;
+  }
   const float nj =
       clampf(normal, 0.f, kNormalMax) * static_cast<float>(kNormalLevels - 1) / kNormalMax;
-  return interpolateNormal(i0, nj) * (1.f - fd) + interpolateNormal(i1, nj) * fd;
+  const float fd = direction.weight;
+  return step_ * (interpolateNormal(direction.i0, nj) * (1.f - fd) +
+                  interpolateNormal(direction.i1, nj) * fd);
+}
+
+float LateralThrustLimit::maxLateral(float direction, float normal) const {
+  if (!is_table_) {
+    return constant_;
+  }
+  return maxLateral(locateAngle(direction), normal);
 }
 
 namespace {
@@ -117,14 +185,25 @@ float gridAtan2(float y, float x) {
 
 }  // namespace
 
+LateralThrustLimit::Direction LateralThrustLimit::locate(const Vec2& lateral) const {
+  if (!is_table_) {
+    Direction any;  // (a constant limit has no direction)
+    any.kind = Direction::Kind::Grid;
+    return any;
+  }
+  if (!(lateral.squaredNorm() >= 1e-12f)) {  // also catches NaN
+    Direction d;
+    d.kind = lateral.allFinite() ? Direction::Kind::MinOverDirections : Direction::Kind::Invalid;
+    return d;
+  }
+  return locateAngle(gridAtan2(lateral.y(), lateral.x()));
+}
+
 float LateralThrustLimit::maxLateral(const Vec2& lateral, float normal) const {
   if (!is_table_) {
     return constant_;
   }
-  if (!(lateral.squaredNorm() >= 1e-12f)) {  // also catches NaN
-    return lateral.allFinite() ? minOverDirections(normal) : 0.f;
-  }
-  return maxLateral(gridAtan2(lateral.y(), lateral.x()), normal);
+  return maxLateral(locate(lateral), normal);
 }
 
 float LateralThrustLimit::minOverDirections(float normal) const {
@@ -140,13 +219,20 @@ float LateralThrustLimit::minOverDirections(float normal) const {
   return lerpAt(min_by_level_, j0, nj - static_cast<float>(j0));
 }
 
-bool LateralThrustLimit::admits(const Vec3& thrust_body, float rel_tol) const {
-  const Vec2 lateral(thrust_body.x(), thrust_body.y());
+bool LateralThrustLimit::admitsWith(const Vec3& thrust_body, float limit, float rel_tol) {
   const float normal = -thrust_body.z();
   if (!(normal >= 0.f)) {
     return false;
   }
-  return lateral.norm() <= maxLateral(lateral, normal) * (1.f + rel_tol) + 1e-7f;
+  return Vec2(thrust_body.x(), thrust_body.y()).norm() <= limit * (1.f + rel_tol) + 1e-7f;
+}
+
+bool LateralThrustLimit::admits(const Vec3& thrust_body, float rel_tol) const {
+  if (!(-thrust_body.z() >= 0.f)) {
+    return false;
+  }
+  const Vec2 lateral(thrust_body.x(), thrust_body.y());
+  return admitsWith(thrust_body, maxLateral(lateral, -thrust_body.z()), rel_tol);
 }
 
 float LateralThrustLimit::holdableTilt(float body_direction, float thrust) const {
@@ -155,8 +241,9 @@ float LateralThrustLimit::holdableTilt(float body_direction, float thrust) const
   }
   // The limit is not monotonic in the normal thrust everywhere, so the first tilt that no longer
   // holds is found by a 1 deg scan and then bisected, not by bisection over the whole range.
+  const Direction dir = is_table_ ? locateAngle(body_direction) : Direction{};
   auto holds = [&](float tilt) {
-    return thrust * std::sin(tilt) <= maxLateral(body_direction, thrust * std::cos(tilt));
+    return thrust * std::sin(tilt) <= maxLateral(dir, thrust * std::cos(tilt));
   };
   const float step = deg2rad(1.f);
   float lo = 0.f;

@@ -136,8 +136,8 @@ TEST(ActuatorEffectivenessRotors, TableRebuildIsIncrementalAndConservative) {
   ASSERT_TRUE(computeLateralThrustLimit(a.effectiveness(), direct));
   for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
     for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
-      EXPECT_NEAR(a.lateralLimit().table()[static_cast<size_t>(i)][static_cast<size_t>(j)],
-                  direct.table()[static_cast<size_t>(i)][static_cast<size_t>(j)], 1e-5f);
+      // (one 16-bit step of each table apart at most, 7.6e-6 for this airframe)
+      EXPECT_NEAR(a.lateralLimit().entry(i, j), direct.entry(i, j), 1e-5f);
     }
   }
   EXPECT_LT(a.lateralLimit().maxLateral(0.3f, 0.4f), intact + 1e-6f);

@@ -112,12 +112,16 @@ TEST(AttainableThrust, TableMatchesDirectLpAndInterpolates) {
   // margin).
   EXPECT_FLOAT_EQ(lim.maxLateral(0.f, 0.f), 0.f);
   EXPECT_NEAR(lim.maxLateral(0.f, 1.f), 0.f, 1e-4f);
+  // The entries are stored as 16-bit steps: this airframe's (all below 0.5) are 2^-17 apart, and a
+  // stored entry is within one step of the LP (half a step, plus the rounding of entries stored
+  // before the step last grew), with 1e-6 for the two LPs' own rounding.
+  EXPECT_LE(lim.resolution(), 1.f / 131072.f);
+  const float tol = lim.resolution() + 1e-6f;
   for (int i = 0; i < LateralThrustLimit::kDirections; i += 7) {
     for (int j = 1; j < LateralThrustLimit::kNormalLevels; j += 3) {
       const float dir = 2.f * kPi * static_cast<float>(i) / LateralThrustLimit::kDirections;
       const float n = static_cast<float>(j) / (LateralThrustLimit::kNormalLevels - 1);
-      EXPECT_NEAR(lim.table()[static_cast<size_t>(i)][static_cast<size_t>(j)],
-                  attainableLateralThrust(eff, dir, n), 1e-5f);
+      EXPECT_NEAR(lim.entry(i, j), attainableLateralThrust(eff, dir, n), tol);
     }
   }
   // Between grid points. In direction the radial limit is convex along a polygon edge, so linear
@@ -141,8 +145,8 @@ TEST(AttainableThrust, UnderactuatedAirframesHaveNoLateralThrust) {
     LateralThrustLimit lim;
     ASSERT_TRUE(computeLateralThrustLimit(eff, lim));
     for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
-      for (float v : lim.table()[static_cast<size_t>(i)]) {
-        EXPECT_EQ(v, 0.f) << file;
+      for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
+        EXPECT_EQ(lim.entry(i, j), 0.f) << file;
       }
     }
   }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "fullact/common/math.hpp"
 
@@ -37,19 +38,38 @@ class LateralThrustLimit {
   Result setEntry(int direction, int level, float value);  // finite and >= 0
   void useTable();
 
+  // The entries are stored as 16-bit multiples of a per-table step (half the RAM of float): the
+  // step is the smallest power of two that holds every entry written (setTable: that table's
+  // largest; setEntry: it only grows, and the entries already stored are rounded to the larger
+  // step). A stored entry is within half a step of the value written, or within one step if the
+  // step grew after it was written. The paper hexarotor's table (entries below 0.5) has a step of
+  // 2^-17, 7.6e-6 of normalized thrust.
+  float entry(int direction, int level) const;  // the stored value (0 outside the table)
+  float resolution() const { return step_; }
+
   bool isTable() const { return is_table_; }
   float constant() const { return constant_; }
-  const Table& table() const { return table_; }
 
   // Limit for a lateral thrust pointing at `direction` (rad, body frame) with normal thrust
-  // `normal`
-  // (>= 0 means upward along -z_B). Bilinear interpolation, periodic in direction, clamped in
-  // normal.
+  // `normal` (>= 0 means upward along -z_B). Bilinear interpolation, periodic in direction, clamped
+  // in normal.
   float maxLateral(float direction, float normal) const;
 
   // The same, with the direction taken from a body-frame lateral vector (x, y). A zero vector gets
   // the smallest limit over all directions at that normal thrust, the conservative choice.
   float maxLateral(const Vec2& lateral, float normal) const;
+
+  // A direction located on the grid once, for look-ups at several normal thrusts in it (what the
+  // generators do while a limit settles): maxLateral(locate(v), n) == maxLateral(v, n).
+  struct Direction {
+    enum class Kind : uint8_t { Grid, MinOverDirections, Invalid };
+    int i0{0};
+    int i1{0};
+    float weight{0.f};  // of i1
+    Kind kind{Kind::Invalid};
+  };
+  Direction locate(const Vec2& lateral) const;
+  float maxLateral(const Direction& direction, float normal) const;
 
   // Smallest limit over all directions at the given normal thrust (the table's per-level minimum,
   // interpolated: never above the true minimum of the interpolated table).
@@ -58,6 +78,8 @@ class LateralThrustLimit {
   // Whether a body thrust (normalized, FRD) is within the limit: its lateral part no longer than
   // the limit in its direction at its normal part. A thrust that points down is never within it.
   bool admits(const Vec3& thrust_body, float rel_tol = 1e-5f) const;
+  // The same, with the limit at that thrust already looked up.
+  static bool admitsWith(const Vec3& thrust_body, float limit, float rel_tol = 1e-5f);
 
   // The largest tilt (rad) of the thrust axis from the vertical at which the airframe still holds
   // `thrust` (normalized, straight up) when the lateral thrust it needs points along
@@ -66,11 +88,16 @@ class LateralThrustLimit {
   float holdableTilt(float body_direction, float thrust) const;
 
  private:
-  float interpolateNormal(int dir_index, float normal_index) const;
+  static constexpr uint32_t kCodeMax = 0xFFFFu;
+  static constexpr float kFirstStep = 1.f / 1048576.f;  // 2^-20: entries up to 0.0625
+  Direction locateAngle(float direction) const;
+  float interpolateNormal(int dir_index, float normal_index) const;  // in steps
+  void growStep(float value);  // the step doubled until `value` fits, the stored entries rounded
 
   bool is_table_{false};
   float constant_{0.f};
-  Table table_{};
+  float step_{kFirstStep};
+  std::array<std::array<uint16_t, kNormalLevels>, kDirections> codes_{};
   std::array<float, kNormalLevels> min_by_level_{};
 };
 
