@@ -21,7 +21,12 @@ bool LoopTimer::due(uint64_t now, uint32_t tolerance_us, float* dt) {
   if (now + tolerance_us < next_us_) {
     return false;
   }
-  *dt = static_cast<float>(now - last_us_) * 1e-6f;
+  // (A 32-bit difference converts in one instruction on the Cortex-M4F, a 64-bit one is a library
+  // call; the same value below 71 minutes.)
+  const uint64_t elapsed = now - last_us_;
+  *dt = (elapsed <= UINT32_MAX ? static_cast<float>(static_cast<uint32_t>(elapsed))
+                               : static_cast<float>(elapsed)) *
+        1e-6f;
   last_us_ = now;
   next_us_ += period_us_;
   // Far behind (a pause, or a period change): restart the phase instead of catching up.

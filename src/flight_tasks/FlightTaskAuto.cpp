@@ -40,7 +40,7 @@ void FlightTaskAuto::startTarget(const FlightTaskState& state) {
   yaw_target_ = cur.yaw;
   if (cur.type == SetpointType::Takeoff) {
     const float yaw = std::isfinite(cur.yaw) ? cur.yaw : state.yaw;
-    const float height = std::fmax(state.position.z() - cur.position.z(), 0.f);
+    const float height = fmaxOf(state.position.z() - cur.position.z(), 0.f);
     if (!takeoff_.start(state.position, yaw, std::isfinite(height) ? height : 0.f)) {
       takeoff_.reset();  // (the position is finite in flight; nothing to climb from otherwise)
     }

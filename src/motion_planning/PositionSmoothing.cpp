@@ -80,7 +80,7 @@ LineLimits lineLimits(const PositionSmoothingParams& p, const Vec3& u) {
   auto limit = [h, z](float lim_xy, float lim_z, float fallback) {
     float r = kInf;
     if (h > 1e-6f) r = lim_xy / h;
-    if (z > 1e-6f) r = std::fmin(r, lim_z / z);
+    if (z > 1e-6f) r = fminOf(r, lim_z / z);
     return std::isfinite(r) ? r : fallback;
   };
   LineLimits l;
@@ -163,11 +163,11 @@ float PositionSmoothing::cornerSpeed(const Vec3& u_in, const Vec3& target, const
   if (turn > kPi - 1e-3f) {
     v_turn = 0.f;
   } else if (turn > 1e-3f) {
-    v_turn = std::sqrt(params_.acc_xy * std::fmax(acceptance_radius, 0.f) / std::tan(0.5f * turn));
+    v_turn = std::sqrt(params_.acc_xy * fmaxOf(acceptance_radius, 0.f) / std::tan(0.5f * turn));
   }
   const LineLimits out = lineLimits(params_, u_out);
   const float v_stop = maxSpeedForDistance(length, 0.f, out.a, out.j);
-  return std::fmax(std::fmin(std::fmin(v_turn, out.v), v_stop), 0.f);
+  return fmaxOf(fminOf(fminOf(v_turn, out.v), v_stop), 0.f);
 }
 
 const Motion3D& PositionSmoothing::update(float dt, const Vec3& target, const Vec3& next,
@@ -194,7 +194,7 @@ const Motion3D& PositionSmoothing::update(float dt, const Vec3& target, const Ve
   line_valid_ = line_valid_ && !braking_ && !turning_;
   if (braking_) {
     // Each axis brakes on its own, with no position to chase, so this cannot circle.
-    const float acc_z = std::fmax(params_.acc_up, params_.acc_down);
+    const float acc_z = fmaxOf(params_.acc_up, params_.acc_down);
     state_ =
         trackVelocity(state_, Vec3::Zero(), params_.acc_xy, acc_z, params_.jerk, params_.jerk, dt);
     state_.v = clampCylinder(state_.v, params_.cruise_xy, params_.v_up, params_.v_down);
@@ -219,10 +219,10 @@ void PositionSmoothing::turn(float dt, const Vec3& target, const Vec3& next,
   // The velocity it aims for: toward the target, no faster than it can still slow down from there
   // (PX4's velocity target of the auto modes), and slow enough to turn on a radius of at most half
   // the distance (v^2 / a), or it would circle the target instead of reaching it.
-  const float v_turn = std::sqrt(0.5f * std::fmin(params_.acc_xy, line.a) * dist);
+  const float v_turn = std::sqrt(0.5f * fminOf(params_.acc_xy, line.a) * dist);
   const Vec3 v_des =
-      u * std::fmin(std::fmin(line.v, v_turn), maxSpeedForDistance(dist, v_exit, line.a, line.j));
-  const float acc_z = std::fmax(params_.acc_up, params_.acc_down);
+      u * fminOf(fminOf(line.v, v_turn), maxSpeedForDistance(dist, v_exit, line.a, line.j));
+  const float acc_z = fmaxOf(params_.acc_up, params_.acc_down);
   Motion3D n = trackVelocity(m, v_des, params_.acc_xy, acc_z, params_.jerk, params_.jerk, dt);
   n.a = clampCylinder(n.a, params_.acc_xy, acc_z, acc_z);
   n.v = clampCylinder(n.v, params_.cruise_xy, params_.v_up, params_.v_down);
@@ -260,7 +260,7 @@ void PositionSmoothing::step(float dt, const Vec3& target, const Vec3& next,
   // turn's arc starts) and crossed at that speed until the navigator moves on to the next waypoint.
   const Motion1D along{line_at_.x(), m.v.dot(u), m.a.dot(u)};
   const float to_go = line_length_ - along.x;
-  const float to_arc = v_exit > 0.f ? to_go - std::fmax(acceptance_radius, 0.f) : to_go;
+  const float to_arc = v_exit > 0.f ? to_go - fmaxOf(acceptance_radius, 0.f) : to_go;
   const Motion1D s =
       v_exit > 0.f && to_arc <= 0.f
           ? advance(along, planVelocityChange(along.a, along.v, v_exit, line.a, line.j), dt)
@@ -303,7 +303,7 @@ void PositionSmoothing::step(float dt, const Vec3& target, const Vec3& next,
   n.x = line_start_ + line_at_.x() * u + line_at_.y() * line_e2_ + line_at_.z() * line_e3_;
   // (With a little slack: rounding must not trim the line's own motion at its limit, or the trimmed
   // velocity would slowly carry the position off the line.)
-  const float acc_z = std::fmax(params_.acc_up, params_.acc_down) * kSlack;
+  const float acc_z = fmaxOf(params_.acc_up, params_.acc_down) * kSlack;
   n.a = clampCylinder(n.a, params_.acc_xy * kSlack, acc_z, acc_z);
   n.v = clampCylinder(n.v, params_.cruise_xy * kSlack, params_.v_up * kSlack,
                       params_.v_down * kSlack);

@@ -39,12 +39,12 @@ JerkProfile planVelocityChange(float a0, float v0, float v_target, float acc_max
     p.duration[0] = (a - acc_max) / j;
   } else {
     // Without a hold the peak satisfies dv = (peak^2 - a^2) / 2J + peak^2 / 2J.
-    peak = std::fmin(std::sqrt(std::fmax(j * dv + 0.5f * a * a, 0.f)), acc_max);
+    peak = fminOf(std::sqrt(fmaxOf(j * dv + 0.5f * a * a, 0.f)), acc_max);
     p.jerk[0] = d * j;
-    p.duration[0] = std::fmax(peak - a, 0.f) / j;
+    p.duration[0] = fmaxOf(peak - a, 0.f) / j;
   }
   const float dv_ramps = 0.5f * (a + peak) * p.duration[0] + 0.5f * peak * peak / j;
-  p.duration[1] = peak > 0.f ? std::fmax(dv - dv_ramps, 0.f) / peak : 0.f;
+  p.duration[1] = peak > 0.f ? fmaxOf(dv - dv_ramps, 0.f) / peak : 0.f;
   p.jerk[2] = -d * j;
   p.duration[2] = peak / j;
   return p;
@@ -52,7 +52,7 @@ JerkProfile planVelocityChange(float a0, float v0, float v_target, float acc_max
 
 Motion1D advance(const Motion1D& m, const JerkProfile& profile, float t) {
   Motion1D s = m;
-  float left = std::fmax(t, 0.f);
+  float left = fmaxOf(t, 0.f);
   for (int i = 0; i < 3; ++i) {
     const float dur = profile.duration[i];
     if (dur <= 0.f) {
@@ -84,7 +84,7 @@ float maxSpeedForDistance(float d, float v_exit, float acc_max, float jerk_max) 
   // T = (v - v_exit) / A + A / J (peak A reached) or 2 sqrt((v - v_exit) / J) (not reached).
   const float a = acc_max;
   const float j = jerk_max;
-  d = std::fmax(d, 0.f);
+  d = fmaxOf(d, 0.f);
   // With the peak reached, w = v - v_exit solves w^2 / 2A + w (A / 2J + v_exit / A) +
   // v_exit A / J - d = 0.
   const float b = a / (2.f * j) + v_exit / a;
@@ -97,15 +97,15 @@ float maxSpeedForDistance(float d, float v_exit, float acc_max, float jerk_max) 
   }
   if (w < w_sat) {
     // Peak not reached: d = (2 v_exit + w) sqrt(w / J); solved by Newton from above.
-    w = std::fmin(w_sat, std::cbrt(d * d * j));
+    w = fminOf(w_sat, std::cbrt(d * d * j));
     for (int k = 0; k < 12; ++k) {
-      const float s = std::sqrt(std::fmax(w, 1e-12f) / j);
+      const float s = std::sqrt(fmaxOf(w, 1e-12f) / j);
       const float f = (2.f * v_exit + w) * s - d;
       const float df = s + (2.f * v_exit + w) / (2.f * j * s);
-      w = std::fmax(w - f / df, 0.f);
+      w = fmaxOf(w - f / df, 0.f);
     }
   }
-  return v_exit + std::fmax(w, 0.f);
+  return v_exit + fmaxOf(w, 0.f);
 }
 
 float restToRestTime(float d, float v_max, float acc_max, float jerk_max) {
@@ -130,7 +130,7 @@ float restToRestTime(float d, float v_max, float acc_max, float jerk_max) {
 
 Motion1D approach(const Motion1D& m, float dist, float v_cruise, float v_exit, float acc_max,
                   float jerk_max, float dt) {
-  v_exit = std::fmin(v_exit, v_cruise);
+  v_exit = fminOf(v_exit, v_cruise);
   const float goal = m.x + dist;
   const JerkProfile cruise = planVelocityChange(m.a, m.v, v_cruise, acc_max, jerk_max);
   const Motion1D ahead = advance(m, cruise, dt);

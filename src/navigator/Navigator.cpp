@@ -116,7 +116,7 @@ void Navigator::activate(const NavigatorInput& in, NavState previous) {
         break;
       }
       // The higher of the current altitude and the return altitude (NED: the smaller z).
-      rtl_altitude_ = std::fmin(in.position.z(), in.home.position.z() - params_.return_altitude);
+      rtl_altitude_ = fminOf(in.position.z(), in.home.position.z() - params_.return_altitude);
       if (in.position.z() > rtl_altitude_ + params_.altitude_radius) {
         rtl_phase_ = RtlPhase::Climb;
         setCurrent(SetpointType::Position, Vec3(in.position.x(), in.position.y(), rtl_altitude_),

@@ -243,15 +243,15 @@ void PositionControl::velocityControl(float dt) {
   const Vec2 thr_xy = thr_sp_.head<2>();
   const float thr_xy_norm = thr_xy.norm();
   const float thr_max_sq = params_.thr_max * params_.thr_max;
-  const float xy_reserved = std::fmin(thr_xy_norm, params_.thr_xy_margin);
-  const float thr_z_max = std::sqrt(std::fmax(thr_max_sq - xy_reserved * xy_reserved, 0.f));
-  thr_sp_.z() = std::fmax(thr_sp_.z(), -thr_z_max);
+  const float xy_reserved = fminOf(thr_xy_norm, params_.thr_xy_margin);
+  const float thr_z_max = std::sqrt(fmaxOf(thr_max_sq - xy_reserved * xy_reserved, 0.f));
+  thr_sp_.z() = fmaxOf(thr_sp_.z(), -thr_z_max);
   const float thr_xy_max_sq = thr_max_sq - thr_sp_.z() * thr_sp_.z();
   float thr_xy_max = thr_xy_max_sq > 0.f ? std::sqrt(thr_xy_max_sq) : 0.f;
   // Cutting the vertical part could lean the vector past the tilt limit (PX4 lets that happen);
   // FullAct keeps the limit on the final vector too, since the strategies take its direction.
   if (params_.tilt_max < kPi / 2.f - 1e-3f) {
-    thr_xy_max = std::fmin(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
+    thr_xy_max = fminOf(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
   }
   // Bounded push: held still against an obstacle, no more than the strategy gives without tilting.
   PushLimit::Input push;
@@ -260,10 +260,10 @@ void PositionControl::velocityControl(float dt) {
   push.velocity_sp = vel_sp_.head<2>();
   push.acceleration = states_.acceleration.head<2>();
   push.acceleration_sp = acc_sp_.head<2>();
-  push.demand = std::fmin(thr_xy_norm, thr_xy_max);
+  push.demand = fminOf(thr_xy_norm, thr_xy_max);
   push.capacity = capacity_;
   const float push_max = push_.update(dt, push);
-  thr_xy_max = std::fmin(thr_xy_max, push_max);
+  thr_xy_max = fminOf(thr_xy_max, push_max);
   if (thr_xy_norm > thr_xy_max) {
     const Vec2 limited = thr_xy * (thr_xy_max / thr_xy_norm);
     thr_sp_.x() = limited.x();
@@ -296,7 +296,7 @@ void PositionControl::accelerationControl() {
   // A demand to fall faster than gravity would point the thrust downward, which rotors cannot do:
   // keep the direction in the upper half (PX4 with coupled acceleration could tilt arbitrarily
   // here).
-  Vec3 body_z(-acc_sp_.x(), -acc_sp_.y(), std::fmax(-z_specific_force, 0.f));
+  Vec3 body_z(-acc_sp_.x(), -acc_sp_.y(), fmaxOf(-z_specific_force, 0.f));
   const float n = body_z.norm();
   body_z = (n > 1e-6f) ? Vec3(body_z / n) : Vec3(0.f, 0.f, 1.f);
   control_math::limitTilt(body_z, Vec3(0.f, 0.f, 1.f), params_.tilt_max);
@@ -304,7 +304,7 @@ void PositionControl::accelerationControl() {
   // least the minimum collective thrust.
   const float thrust_ned_z = acc_sp_.z() * (params_.hover_thrust / kGravity) - params_.hover_thrust;
   const float cos_ned_body = body_z.z();
-  const float collective = std::fmin(thrust_ned_z / cos_ned_body, -params_.thr_min);
+  const float collective = fminOf(thrust_ned_z / cos_ned_body, -params_.thr_min);
   thr_sp_ = body_z * collective;
 }
 

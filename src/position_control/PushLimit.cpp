@@ -40,7 +40,7 @@ float PushLimit::update(float dt, const Input& in) {
   }
   if (active()) {
     // Come down to the capacity (which may change with the demand's direction) without a step.
-    limit_ = std::fmax(std::fmin(limit_, in.demand) - kRate * dt, std::fmax(in.capacity, 0.f));
+    limit_ = fmaxOf(fminOf(limit_, in.demand) - kRate * dt, fmaxOf(in.capacity, 0.f));
   }
   return limit_;
 }

@@ -75,13 +75,13 @@ void RateControl::updateIntegral(Vec3 rate_error, float dt) {
   for (int i = 0; i < 3; ++i) {
     // Anti-windup: do not integrate further into a direction the allocation cannot produce.
     if (saturation_.positive & (1u << i)) {
-      rate_error(i) = std::fmin(rate_error(i), 0.f);
+      rate_error(i) = fminOf(rate_error(i), 0.f);
     }
     if (saturation_.negative & (1u << i)) {
-      rate_error(i) = std::fmax(rate_error(i), 0.f);
+      rate_error(i) = fmaxOf(rate_error(i), 0.f);
     }
     const float r = rate_error(i) / kIntegratorFadeRate;
-    const float i_factor = std::fmax(0.f, 1.f - r * r);
+    const float i_factor = fmaxOf(0.f, 1.f - r * r);
     const float next = rate_int_(i) + i_factor * params_.gain_i(i) * rate_error(i) * dt;
     if (std::isfinite(next)) {
       rate_int_(i) = clampf(next, -params_.int_lim(i), params_.int_lim(i));

@@ -68,8 +68,8 @@ TrajectorySetpoint Takeoff::update(float dt, const Vec3& position) {
   const float remaining = std::isfinite(position.z()) ? position.z() - target_.z() : 0.f;
   const float v_stop =
       maxSpeedForDistance(remaining, 0.f, params_.braking_acc, params_.braking_jerk);
-  const float climb = std::fmin(params_.speed, v_stop);
-  sp.velocity = Vec3(kNaN, kNaN, std::fmax(v0 + (-params_.speed - v0) * ramp, -climb));
+  const float climb = fminOf(params_.speed, v_stop);
+  sp.velocity = Vec3(kNaN, kNaN, fmaxOf(v0 + (-params_.speed - v0) * ramp, -climb));
   return sp;
 }
 

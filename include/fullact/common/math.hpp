@@ -28,6 +28,12 @@ constexpr float rad2deg(float rad) { return rad * (180.f / kPi); }
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 inline bool isFinite(float v) { return std::isfinite(v); }
+
+// std::fmax and std::fmin, inline: the same answers (a NaN argument gives the other one), without
+// the library call that newlib makes of them on the Cortex-M4F (about 30 instructions, most of them
+// classifying both arguments), which the control loops pay several times per step.
+inline float fmaxOf(float a, float b) { return (a > b || b != b) ? a : b; }
+inline float fminOf(float a, float b) { return (a < b || b != b) ? a : b; }
 template <typename Derived>
 inline bool isFinite(const Eigen::MatrixBase<Derived>& m) {
   return m.allFinite();
