@@ -53,11 +53,66 @@ Result AttitudeSetpointParams::validate() const {
   return Result::success();
 }
 
+namespace {
+
+// attitudeFromBodyZ for an upright z axis (z_z > 0), without building the matrix: in the frame
+// turned by the yaw, the attitude is a pitch theta and then a roll phi (R = Rz(psi) Ry(theta)
+// Rx(phi): the x axis y_C x k_S has no component along y_C), and the quaternion is the product of
+// the three half-angle rotations. With a = k_S along the heading, b = k_S along y_C and
+// h = sqrt(z_z^2 + a^2): cos(theta) = z_z / h, sin(theta) = a / h, cos(phi) = h, sin(phi) = -b.
+// Both angles are within (-90, 90) deg, so their half-angle cosines are the positive roots.
+Quat uprightFromBodyZ(const Vec3& z, float yaw) {
+  const float c = std::cos(yaw);
+  const float s = std::sin(yaw);
+  // Half of the yaw from its cosine, by the root that does not cancel (the pair's sign does not
+  // matter: the sign rule below decides the quaternion's).
+  float ch = 0.f;
+  float sh = 0.f;
+  if (c >= 0.f) {
+    ch = std::sqrt(0.5f * (1.f + c));
+    sh = 0.5f * s / ch;
+  } else {
+    sh = std::sqrt(0.5f * (1.f - c));
+    ch = 0.5f * s / sh;
+  }
+  const float a = c * z.x() + s * z.y();
+  const float b = c * z.y() - s * z.x();
+  const float h = std::sqrt(z.z() * z.z() + a * a);
+  const float ct = std::sqrt(0.5f * (1.f + z.z() / h));  // cos(theta / 2)
+  const float st = 0.5f * (a / h) / ct;                  // sin(theta / 2)
+  const float cp = std::sqrt(0.5f * (1.f + h));          // cos(phi / 2)
+  const float sp = -0.5f * b / cp;                       // sin(phi / 2)
+  // q_y(theta) q_x(phi) = (w, x, y, z), then q_z(psi) times it.
+  const float w = ct * cp;
+  const float x = ct * sp;
+  const float y = st * cp;
+  const float zz = -st * sp;
+  Quat q(ch * w - sh * zz, ch * x - sh * y, ch * y + sh * x, ch * zz + sh * w);
+  // The sign Eigen's matrix conversion gives (the general path below): w > 0 when the rotation is
+  // below 120 deg (trace > 0), else the component of the largest diagonal entry positive.
+  float lead = q.w();
+  if (4.f * q.w() * q.w() - 1.f <= 0.f) {
+    const float ax = q.x() * q.x();
+    const float ay = q.y() * q.y();
+    const float az = q.z() * q.z();
+    lead = ay > ax ? (az > ay ? q.z() : q.y()) : (az > ax ? q.z() : q.x());
+  }
+  if (lead < 0.f) {
+    q.coeffs() = -q.coeffs();
+  }
+  return q;
+}
+
+}  // namespace
+
 Quat attitudeFromBodyZ(Vec3 body_z, float yaw) {
   if (body_z.squaredNorm() < FLT_EPSILON) {
     body_z = kDown;  // no direction: level
   }
   body_z.normalize();
+  if (body_z.z() >= 1e-6f) {
+    return uprightFromBodyZ(body_z, yaw);  // the usual case, thrust upward
+  }
   const Vec3 y_c(-std::sin(yaw), std::cos(yaw), 0.f);
   Vec3 body_x = y_c.cross(body_z);
   if (body_z.z() < 0.f) {
@@ -116,7 +171,7 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Pr
         l_max = limit->constant();
       } else if (limit != nullptr) {
         const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
-        const float l0 = std::fmin(limit->maxLateral(dir_body, f_norm), f_norm);
+        const float l0 = fminOf(limit->maxLateral(dir_body, f_norm), f_norm);
         l_max = limit->maxLateral(dir_body, std::sqrt(f_norm * f_norm - l0 * l0));
       }
       if (f_hor <= l_max) {
@@ -200,15 +255,18 @@ void AttitudeSetpointGenerator::reset() {
 namespace {
 
 // How much of the lateral limit a body thrust uses (> 1: beyond it; a thrust pointing down uses
-// it all and more).
-float lateralUse(const LateralThrustLimit* limit, const Vec3& fb) {
-  const Vec2 lat(fb.x(), fb.y());
-  const float l = limit == nullptr ? 0.f : limit->maxLateral(lat, -fb.z());
-  const float n = lat.norm();
+// it all and more). `limit_at` looks the limit up at the thrust, only when the answer needs it.
+template <typename LimitAt>
+float lateralUse(const Vec3& fb, LimitAt limit_at) {
   if (!(fb.z() <= 0.f)) {
     return 2.f;
   }
-  return n <= 1e-7f ? 0.f : (l > 0.f ? n / l : 2.f);
+  const float n = Vec2(fb.x(), fb.y()).norm();
+  if (n <= 1e-7f) {
+    return 0.f;
+  }
+  const float l = limit_at();
+  return l > 0.f ? n / l : 2.f;
 }
 
 // The guard takes over once holding the vehicle (hover thrust plus what the position loop's
@@ -229,33 +287,68 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
   // hold the vehicle with a margin left for manoeuvring. Then the thrust axis t_p turns toward
   // F_des about t_p x F_des until the lateral part of F_des in the body fits the limit, i.e. until
   // the angle between them is mu, with sin(mu) = F_lmax / |F_des|. That rotation keeps the lateral
-  // direction in the body, so the limit is looked up in that direction only.
+  // direction in the body, so the limit is looked up in that direction only: the demand's
+  // direction is located on the table once, and each look-up (its use, whether it fits, the two
+  // passes of mu) is made only when the decision needs it.
   const Vec3& f_ned = in.thrust_ned;
-  const Vec3& f_hold = in.thrust_hold_ned.allFinite() ? in.thrust_hold_ned : f_ned;
-  const float use = lateralUse(limit_, q_p.conjugate() * f_hold);
-  const bool beyond = lateralUse(limit_, q_p.conjugate() * f_ned) > 1.f + 1e-5f;
+  const Quat q_bi = q_p.conjugate();
+  const Vec3 fb = q_bi * f_ned;  // F_des in the prescribed body
+  LateralThrustLimit::Direction dir;
+  bool located = false;
+  auto demand_limit = [&](float normal) {
+    if (limit_ == nullptr) {
+      return 0.f;
+    }
+    if (!located) {
+      dir = limit_->locate(Vec2(fb.x(), fb.y()));
+      located = true;
+    }
+    return limit_->maxLateral(dir, normal);
+  };
+  float l_fb = 0.f;  // the limit at fb itself, once looked up
+  bool have_l_fb = false;
+  auto fb_limit = [&]() {
+    if (!have_l_fb) {
+      l_fb = demand_limit(-fb.z());
+      have_l_fb = true;
+    }
+    return l_fb;
+  };
+  float use = 0.f;
+  if (in.thrust_hold_ned.allFinite()) {
+    const Vec3 hb = q_bi * in.thrust_hold_ned;
+    use = lateralUse(hb, [&]() {
+      return limit_ == nullptr ? 0.f : limit_->maxLateral(Vec2(hb.x(), hb.y()), -hb.z());
+    });
+  } else {
+    use = lateralUse(fb, fb_limit);
+  }
+  auto beyond = [&]() { return lateralUse(fb, fb_limit) > 1.f + 1e-5f; };
   const Vec2 demand_xy(f_ned.x(), f_ned.y());
   const float d_n = demand_xy.norm();
-  const bool carried = beyond && d_n > 1e-6f && in.acceleration_ned.allFinite() &&
-                       in.acceleration_ned.head<2>().dot(demand_xy) / d_n < -kCarriedAccel;
+  const bool carried = d_n > 1e-6f && in.acceleration_ned.allFinite() &&
+                       in.acceleration_ned.head<2>().dot(demand_xy) / d_n < -kCarriedAccel &&
+                       beyond();
   guard_engaged_ =
-      use > kGuardEngage || carried || (guard_engaged_ && (use > kGuardRelease || beyond));
+      use > kGuardEngage || carried || (guard_engaged_ && (use > kGuardRelease || beyond()));
   const float f = f_ned.norm();
   const Vec3 t_p = q_p * Vec3(0.f, 0.f, -1.f);
   const Vec3 c = t_p.cross(f_ned);
   const float c_n = c.norm();
+  const float d = t_p.dot(f_ned);  // with c_n: the angle theta between t_p and F_des, times |F|
   float want = 0.f;
   if (guard_engaged_ && f > 1e-6f) {
-    const Vec3 fb = q_p.conjugate() * f_ned;
-    if (limit_ == nullptr || !limit_->admits(fb)) {
+    if (limit_ == nullptr || !LateralThrustLimit::admitsWith(fb, fb_limit())) {
       float sin_mu = 0.f;
       if (limit_ != nullptr) {
         // One fixed-point pass on the normal thrust, as minimum-tilt does.
-        const Vec2 lat(fb.x(), fb.y());
-        const float l0 = std::fmin(limit_->maxLateral(lat, f), f);
-        sin_mu = std::fmin(limit_->maxLateral(lat, std::sqrt(f * f - l0 * l0)) / f, 1.f);
+        const float l0 = fminOf(demand_limit(f), f);
+        sin_mu = fminOf(demand_limit(std::sqrt(f * f - l0 * l0)) / f, 1.f);
       }
-      want = std::fmax(std::atan2(c_n, t_p.dot(f_ned)) - std::asin(sin_mu), 0.f);
+      // theta - mu from the sines and cosines of both (the angle-difference identities): one
+      // atan2 instead of atan2(c_n, d) - asin(sin_mu).
+      const float cos_mu = std::sqrt(1.f - sin_mu * sin_mu);
+      want = fmaxOf(std::atan2(c_n * cos_mu - d * sin_mu, d * cos_mu + c_n * sin_mu), 0.f);
     }
   }
   if (c_n > 1e-6f * f) {
@@ -268,10 +361,25 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
     *deviation = 0.f;
     return q_p;
   }
-  // Never past the thrust direction itself (it may have come closer since the last update).
-  const float angle = std::fmin(guard_angle_, std::atan2(c_n, t_p.dot(f_ned)));
+  // Never past the thrust direction itself (it may have come closer since the last update): the
+  // angle compared through its cosine (both within [0, pi]), theta computed only when it is the
+  // smaller one.
+  float half_sin = std::sin(0.5f * guard_angle_);
+  float half_cos = std::cos(0.5f * guard_angle_);
+  float angle = guard_angle_;
+  if (!(f > 1e-6f) || 1.f - 2.f * half_sin * half_sin < d / f) {
+    angle = std::atan2(c_n, d);
+    if (angle < guard_angle_) {
+      half_sin = std::sin(0.5f * angle);
+      half_cos = std::cos(0.5f * angle);
+    } else {
+      angle = guard_angle_;
+    }
+  }
   *deviation = angle;
-  return (Quat(Eigen::AngleAxisf(angle, guard_axis_)) * q_p).normalized();
+  const Quat turn(half_cos, half_sin * guard_axis_.x(), half_sin * guard_axis_.y(),
+                  half_sin * guard_axis_.z());
+  return (turn * q_p).normalized();
 }
 
 void AttitudeSetpointGenerator::checkHoverEnvelope(float hover_thrust) {
@@ -310,7 +418,7 @@ float AttitudeSetpointGenerator::horizontalCapacity(const AttitudeSetpointInput&
   const Vec3 b = q.conjugate() * Vec3(f_xy.x() / h, f_xy.y() / h, 0.f);
   const Vec3 fb = a + h * b;
   const float l_max = limit_ == nullptr ? 0.f : limit_->maxLateral(Vec2(fb.x(), fb.y()), -fb.z());
-  return std::fmax(largestScaleWithin(Vec2(a.x(), a.y()), Vec2(b.x(), b.y()), l_max, kInf), 0.f);
+  return fmaxOf(largestScaleWithin(Vec2(a.x(), a.y()), Vec2(b.x(), b.y()), l_max, kInf), 0.f);
 }
 
 AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& in) {

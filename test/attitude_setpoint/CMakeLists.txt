@@ -1,1 +1,2 @@
 fullact_add_test(test_attitude_setpoint SOURCES test_attitude_setpoint.cpp MODULES attitude_setpoint)
+fullact_add_test(test_guard_equivalence SOURCES test_guard_equivalence.cpp MODULES attitude_setpoint)

@@ -2,6 +2,7 @@
 // edges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
@@ -416,4 +417,38 @@ TEST(AttitudeSetpointSwitching, NoNaNWhenSwitchingWithZeroThrustOrOppositeAttitu
   // Zero dt: no movement, still finite.
   in.dt = 0.f;
   EXPECT_TRUE(isFinite(gen.update(in).q));
+}
+
+// attitudeFromBodyZ builds an upright attitude from half-angle rotations instead of a matrix; the
+// matrix construction (x = y_C x k_S normalized, y = k_S x x, Eigen's conversion) is kept here as
+// the reference. Same rotation and same quaternion sign, on random axes (down to nearly
+// horizontal) and any yaw, including yaw beyond +-pi.
+TEST(AttitudeSetpointProperties, UprightBodyZMatchesMatrixConstruction) {
+  test::Rng rng(77u);
+  for (int i = 0; i < 200000; ++i) {
+    Vec3 z = rng.vec(-1.f, 1.f);
+    z.z() = std::fabs(z.z()) * (i % 10 == 0 ? 1e-3f : 1.f) + 2e-6f;  // upright, some almost flat
+    const float yaw = rng.uniform(-7.f, 7.f);
+    const Quat q = attitudeFromBodyZ(z, yaw);
+    const Vec3 k = z.normalized();
+    const Vec3 y_c(-std::sin(yaw), std::cos(yaw), 0.f);
+    const Vec3 x = y_c.cross(k).normalized();
+    Mat3 r;
+    r.col(0) = x;
+    r.col(1) = k.cross(x);
+    r.col(2) = k;
+    const Quat ref = Quat(r).normalized();
+    // Where the sign rule's own choice is a tie within rounding (trace or the two largest
+    // diagonal entries within 1e-4), either sign is Eigen's answer.
+    const Vec3 d = r.diagonal();
+    Vec3 sorted = d;
+    std::sort(sorted.data(), sorted.data() + 3);
+    const bool tie = std::fabs(r.trace()) < 1e-4f || sorted(2) - sorted(1) < 1e-4f;
+    const float same = (q.coeffs() - ref.coeffs()).cwiseAbs().maxCoeff();
+    const float flipped = (q.coeffs() + ref.coeffs()).cwiseAbs().maxCoeff();
+    ASSERT_LT(tie ? std::min(same, flipped) : same, 2e-5f)
+        << z.transpose() << " yaw " << yaw << " q " << q.coeffs().transpose() << " ref "
+        << ref.coeffs().transpose();
+    ASSERT_NEAR(q.norm(), 1.f, 1e-6f);
+  }
 }

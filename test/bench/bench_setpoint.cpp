@@ -119,6 +119,48 @@ void Args(benchmark::internal::Benchmark* b) {
   }
 }
 
+// The attitude generator alone, table path, FA_GUARD 1 and 0 side by side: the guard's own cost,
+// without what its different attitude changes in the thrust method afterwards.
+void BM_AttitudeSetpoint(benchmark::State& state) {
+  const auto att_mode = static_cast<AttitudeStrategy>(state.range(0));
+  const LateralThrustLimit limit = makeLimit(true);
+  AttitudeSetpointParams ap;
+  ap.guard = state.range(1) != 0;
+  ap.strategy = att_mode;
+  ap.tilt_angle = 0.13f;
+  ap.tilt_direction = 0.5f;
+  ap.roll = 0.05f;
+  ap.pitch = -0.04f;
+  AttitudeSetpointGenerator att;
+  if (!att.setParams(ap)) {
+    state.SkipWithError("strategy parameters refused");
+    return;
+  }
+  att.setLateralLimit(&limit);
+  const Inputs& in = inputs();
+  AttitudeSetpointInput a_in;
+  a_in.dt = 0.004f;
+  int i = 0;
+  for (auto _ : state) {
+    a_in.thrust_ned = in.thrust[i];
+    a_in.yaw = in.yaw[i];
+    a_in.q_current = in.q[i];
+    a_in.q_pose = in.q[i];
+    const AttitudeSetpoint a = att.update(a_in);
+    benchmark::DoNotOptimize(a);
+    i = (i + 1) & (kInputs - 1);
+  }
+  state.SetLabel(std::string(toString(att_mode)) + " table" + (ap.guard ? "" : " FA_GUARD=0"));
+}
+
+void GuardArgs(benchmark::internal::Benchmark* b) {
+  for (int a = static_cast<int>(AttitudeStrategy::ZeroTilt); a < kAttitudeStrategyCount; ++a) {
+    b->Args({a, 1});
+    b->Args({a, 0});
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_Setpoint)->Apply(Args);
+BENCHMARK(BM_AttitudeSetpoint)->Apply(GuardArgs);
