@@ -32,9 +32,19 @@ struct MissionItem {
 // Checks one item on its own: command known, the fields its command needs finite, hold >= 0.
 Result validateMissionItem(const MissionItem& item);
 
+// The mission store's capacity, a compile-time constant (FULLACT_MISSION_MAX_ITEMS, default 16).
+// PX4 keeps a mission in its dataman storage (SD card or flash), not in the navigator's RAM; this
+// target has no such storage, so the whole mission lives in the controller's RAM, 28 B per item,
+// and is sized for the short inspection and contact missions a fully-actuated vehicle flies. A
+// board with more RAM defines a larger one.
+#ifndef FULLACT_MISSION_MAX_ITEMS
+#define FULLACT_MISSION_MAX_ITEMS 16
+#endif
+
 class Mission {
  public:
-  static constexpr size_t kMaxItems = 64;
+  static constexpr size_t kMaxItems = FULLACT_MISSION_MAX_ITEMS;
+  static_assert(kMaxItems >= 2, "a mission needs room for a takeoff and a landing at least");
 
   // Replaces the mission with items[0, count): every item checked first (and a takeoff only as the
   // first item, a landing only as the last); a refused mission leaves the old one in place.
