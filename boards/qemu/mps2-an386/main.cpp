@@ -125,6 +125,8 @@ class Stats {
   uint32_t hist_[kBins]{};
 };
 Stats g_hover;
+Stats g_hover_rate;      // updates that ran the rate loop only
+Stats g_hover_attitude;  // the attitude and rate loops, not the position loop
 Stats g_saturated;
 Stats g_all;
 
@@ -284,11 +286,21 @@ int benchCommand(int argc, char** argv) {
     const FlightControllerOutput& out = g_fc.update(now, hover);
     t = board::ticks() - t0;
     const uint32_t all = kFcRanPosition | kFcRanAttitude | kFcRanRate;
-    if ((out.flags & all) == all && k > 100) {
-      g_hover.add(t);
+    const uint32_t ran = out.flags & all;
+    if (k > 100) {
+      // Each loop's share of the hover step: the differences of these three.
+      if (ran == all) {
+        g_hover.add(t);
+      } else if (ran == (kFcRanAttitude | kFcRanRate)) {
+        g_hover_attitude.add(t);
+      } else if (ran == kFcRanRate) {
+        g_hover_rate.add(t);
+      }
     }
   }
   g_hover.print("hover");
+  g_hover_attitude.print("hover attitude+rate");
+  g_hover_rate.print("hover rate only");
 
   // Parameter push: one gain changed; the next update reads, validates and applies every module's
   // parameters.
@@ -342,6 +354,34 @@ int benchCommand(int argc, char** argv) {
   return 0;
 }
 
+// A call the QEMU exec trace can find: what follows it is the profiled part.
+[[gnu::noinline]] void profileMarker() { asm volatile("" ::: "memory"); }
+
+// `profile`: init(), then 200 hover updates after profileMarker(), for a per-function instruction
+// profile from QEMU's exec trace (boards/qemu/mps2-an386/profile.py).
+int profileCommand() {
+  if (!board::loadAirframe(g_store) || !g_fc.init()) {
+    board::writeLine("profile: init refused");
+    return 1;
+  }
+  VehicleState hover;
+  hover.position = Vec3(0.f, 0.f, -5.f);
+  if (!g_fc.arm() || !g_fc.startInAir(hover)) {
+    board::writeLine("profile: arm refused");
+    return 1;
+  }
+  uint64_t now = 1000000;
+  for (int k = 0; k < 200; ++k, now += 1000) {
+    (void)g_fc.update(now, hover);
+  }
+  profileMarker();
+  for (int k = 0; k < 200; ++k, now += 1000) {
+    (void)g_fc.update(now, hover);
+  }
+  profileMarker();
+  return 0;
+}
+
 }  // namespace
 
 extern "C" int firmware_main() {
@@ -355,6 +395,9 @@ extern "C" int firmware_main() {
   }
   if (argc >= 1 && std::strcmp(argv[0], "bench") == 0) {
     return benchCommand(argc, argv);
+  }
+  if (argc >= 1 && std::strcmp(argv[0], "profile") == 0) {
+    return profileCommand();
   }
   board::writeLine("usage: replay IN OUT [CA_METHOD] | bench [IN]");
   return 2;
