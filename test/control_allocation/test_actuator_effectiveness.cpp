@@ -25,9 +25,10 @@ TEST(ActuatorEffectivenessRotors, LoadsGeometryEffectivenessAndTable) {
   EXPECT_EQ(a.effectiveness().rotorCount(), 6);
   EXPECT_TRUE(a.effectiveness().fullyActuated());
   ASSERT_TRUE(a.lateralLimit().isTable());
-  // The table holds the exact LP values at its grid points (direction 0, normal thrust 0.5).
-  EXPECT_FLOAT_EQ(a.lateralLimit().maxLateral(0.f, 0.5f),
-                  attainableLateralThrust(a.effectiveness(), 0.f, 0.5f));
+  // The table holds the LP values at its grid points (direction 0, normal thrust 0.5), to one step
+  // of its 16-bit storage.
+  EXPECT_NEAR(a.lateralLimit().maxLateral(0.f, 0.5f),
+              attainableLateralThrust(a.effectiveness(), 0.f, 0.5f), a.lateralLimit().resolution());
   EXPECT_FALSE(a.geometryChanged(store));
 }
 
