@@ -25,9 +25,10 @@ TEST(ActuatorEffectivenessRotors, LoadsGeometryEffectivenessAndTable) {
   EXPECT_EQ(a.effectiveness().rotorCount(), 6);
   EXPECT_TRUE(a.effectiveness().fullyActuated());
   ASSERT_TRUE(a.lateralLimit().isTable());
-  // The table holds the exact LP values at its grid points (direction 0, normal thrust 0.5).
-  EXPECT_FLOAT_EQ(a.lateralLimit().maxLateral(0.f, 0.5f),
-                  attainableLateralThrust(a.effectiveness(), 0.f, 0.5f));
+  // The table holds the LP values at its grid points (direction 0, normal thrust 0.5), to one step
+  // of its 16-bit storage.
+  EXPECT_NEAR(a.lateralLimit().maxLateral(0.f, 0.5f),
+              attainableLateralThrust(a.effectiveness(), 0.f, 0.5f), a.lateralLimit().resolution());
   EXPECT_FALSE(a.geometryChanged(store));
 }
 
@@ -136,8 +137,8 @@ TEST(ActuatorEffectivenessRotors, TableRebuildIsIncrementalAndConservative) {
   ASSERT_TRUE(computeLateralThrustLimit(a.effectiveness(), direct));
   for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
     for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
-      EXPECT_NEAR(a.lateralLimit().table()[static_cast<size_t>(i)][static_cast<size_t>(j)],
-                  direct.table()[static_cast<size_t>(i)][static_cast<size_t>(j)], 1e-5f);
+      // (one 16-bit step of each table apart at most, 7.6e-6 for this airframe)
+      EXPECT_NEAR(a.lateralLimit().entry(i, j), direct.entry(i, j), 1e-5f);
     }
   }
   EXPECT_LT(a.lateralLimit().maxLateral(0.3f, 0.4f), intact + 1e-6f);
