@@ -92,6 +92,13 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
       }
       continue;
     }
+    if (!tableau_ready_) {
+      // The warm start's first pivot: the tableau is built now (most warm solves need none), and
+      // the level priced again on its reduced costs.
+      buildTableau();
+      refreshReducedCosts(level_);
+      continue;
+    }
     fresh = false;
     moved = true;
     ++iterations_;
@@ -245,6 +252,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
     setBasic(i, r >= 0 ? n_ + m_ + i : n_ + i);
     beta_(i) = sign * r;
   }
+  tableau_ready_ = true;
   level_ = 0;
   refreshReducedCosts(0);
 }
@@ -252,7 +260,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBasis() {
   int old_basis[dim(kMaxRows)];
-  bool slack_row[dim(kMaxRows)];  // row i's basic variable was one of its own slacks p_i, q_i
+  bool slack_row[dim(kMaxRows)];  // row k's own slack p_k or q_k was basic
   for (int i = 0; i < m_; ++i) {
     old_basis[i] = basis_[i];
     slack_row[i] = false;
@@ -283,10 +291,12 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     value_(j) = 0;
     state_[j] = kAtLower;
   }
-  // [A | I], and the right-hand side less the non-basic structurals at their values (the basic
-  // ones' values are that right-hand side after the elimination).
+  // The old basic structurals (in basis order) and the right-hand side less the non-basic
+  // structurals at their values.
+  nlu_ = 0;
   for (int i = 0; i < m_; ++i) {
     if (old_basis[i] < n_) {
+      lu_col_[nlu_++] = old_basis[i];
       basic_[old_basis[i]] = true;  // (setBasic below fills the rest)
     }
   }
@@ -294,35 +304,29 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
   for (int i = 0; i < m_; ++i) {
     S r = b_(i);
     for (int j = 0; j < n_; ++j) {
-      T_(i, j) = A_(i, j);
       r -= basic_[j] ? S(0) : A_(i, j) * value_(j);
     }
-    for (int k = 0; k < m_; ++k) {
-      T_(i, n_ + k) = k == i ? S(1) : S(0);
-    }
     rhs[i] = r;
+    for (int c = 0; c < nlu_; ++c) {
+      lu_(i, c) = A_(i, lu_col_[c]);
+    }
   }
-  // Gauss-Jordan on the old basic structural columns, each on the free row (not a slack's, not yet
-  // pivoted) where its entry is largest. A slack's unit column stays untouched, since its row is
-  // never a pivot row.
+  // Only the basis is factored (Gaussian elimination with row pivoting on the rows whose slack is
+  // not basic), not the whole tableau: a call that needs no pivot never uses the tableau, and its
+  // reduced costs come from the basis' dual solution. The pivot rows are those Gauss-Jordan on the
+  // tableau would choose: each column on the free row where its entry is largest.
   bool taken[dim(kMaxRows)];
   for (int i = 0; i < m_; ++i) {
     taken[i] = slack_row[i];
   }
-  const S ptol = SimplexTolerances<S>::pivot;
-  const int used = n_ + m_;  // (the stored columns past these are 0)
   // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
   // carry more round-off than a cold start's, so it is not used.
   const S kWarmPivot = S(1e-2);
-  for (int b = 0; b < m_; ++b) {
-    const int j = old_basis[b];
-    if (j >= n_) {
-      continue;
-    }
+  for (int c = 0; c < nlu_; ++c) {
     int r = -1;
     S best = kWarmPivot;
     for (int i = 0; i < m_; ++i) {
-      const S a = std::fabs(T_(i, j));
+      const S a = std::fabs(lu_(i, c));
       if (!taken[i] && a > best) {
         best = a;
         r = i;
@@ -332,53 +336,149 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
       return false;  // singular or ill-conditioned for these coefficients
     }
     taken[r] = true;
+    lu_row_[c] = r;
+    const S inv = S(1) / lu_(r, c);
+    for (int i = 0; i < m_; ++i) {
+      if (taken[i]) {
+        continue;
+      }
+      const S f = lu_(i, c) * inv;
+      lu_(i, c) = f;  // (the multiplier: L below the diagonal in pivot order)
+      for (int k = c + 1; k < nlu_; ++k) {
+        lu_(i, k) -= f * lu_(r, k);
+      }
+      rhs[i] -= f * rhs[r];
+    }
+  }
+  // Back substitution: the basic structurals' values.
+  S xb[dim(kMaxRows)];
+  for (int c = nlu_ - 1; c >= 0; --c) {
+    const int r = lu_row_[c];
+    S v = rhs[r];
+    for (int k = c + 1; k < nlu_; ++k) {
+      v -= lu_(r, k) * xb[k];
+    }
+    xb[c] = v / lu_(r, c);
+    // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
+    // round-off only: x() clamps into the bounds, which would break the rows by as much.)
+    const int j = lu_col_[c];
+    const S tol = S(0.1) * SimplexTolerances<S>::pivot;
+    if (xb[c] < lo_(j) - tol || xb[c] > hi_(j) + tol) {
+      return false;
+    }
+  }
+  for (int c = 0; c < nlu_; ++c) {
+    setBasic(lu_row_[c], lu_col_[c]);
+    beta_(lu_row_[c]) = xb[c];
+  }
+  // A slack row keeps the slack of the sign that is feasible (as in initialize): its value is the
+  // row's residual.
+  for (int i = 0; i < m_; ++i) {
+    if (!slack_row[i]) {
+      continue;
+    }
+    S r = b_(i);
+    for (int j = 0; j < n_; ++j) {
+      r -= A_(i, j) * (basic_[j] ? beta_(row_[j]) : value_(j));
+    }
+    const S sign = r >= 0 ? S(1) : S(-1);
+    slack_sign_[i] = sign;
+    setBasic(i, sign > 0 ? n_ + m_ + i : n_ + i);
+    beta_(i) = sign * r;
+  }
+  tableau_ready_ = false;
+  level_ = 0;
+  refreshReducedCosts(0);
+  return true;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::buildTableau() {
+  // [A | I], then Gauss-Jordan on the basic structurals' columns at the rows the factorization
+  // chose; a slack row is negated when its basic slack is p (column -e_i).
+  const int used = n_ + m_;  // (the stored columns past these are 0)
+  for (int i = 0; i < m_; ++i) {
+    for (int j = 0; j < n_; ++j) {
+      T_(i, j) = A_(i, j);
+    }
+    for (int k = 0; k < m_; ++k) {
+      T_(i, n_ + k) = k == i ? S(1) : S(0);
+    }
+  }
+  for (int c = 0; c < nlu_; ++c) {
+    const int r = lu_row_[c];
+    const int j = lu_col_[c];
     const S inv = S(1) / T_(r, j);
     S* const trow = T_.data() + r * kMaxCols;
-    for (int c = 0; c < used; ++c) {
-      trow[c] *= inv;
+    for (int k = 0; k < used; ++k) {
+      trow[k] *= inv;
     }
-    rhs[r] *= inv;
     for (int i = 0; i < m_; ++i) {
       const S f = T_(i, j);
       if (i == r || f == 0) {
         continue;
       }
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < used; ++c) {
-        ti[c] -= f * trow[c];
+      for (int k = 0; k < used; ++k) {
+        ti[k] -= f * trow[k];
       }
-      rhs[i] -= f * rhs[r];
       T_(i, j) = 0;
     }
     T_(r, j) = 1;
-    setBasic(r, j);
   }
   for (int i = 0; i < m_; ++i) {
-    if (!slack_row[i]) {
-      // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
-      // round-off only: x() clamps into the bounds, which would break the rows by as much.)
-      const int j = basis_[i];
-      const S tol = S(0.1) * ptol;
-      if (rhs[i] < lo_(j) - tol || rhs[i] > hi_(j) + tol) {
-        return false;
-      }
-      beta_(i) = rhs[i];
-      continue;
-    }
-    // A slack row keeps the slack of the sign that is feasible (as in initialize).
-    const S sign = rhs[i] >= 0 ? S(1) : S(-1);
-    if (sign < 0) {
+    if (basis_[i] >= n_ && basis_[i] < n_ + m_) {  // p_i basic
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < used; ++c) {
-        ti[c] = -ti[c];
+      for (int k = 0; k < used; ++k) {
+        ti[k] = -ti[k];
       }
     }
-    setBasic(i, sign > 0 ? n_ + m_ + i : n_ + i);
-    beta_(i) = sign * rhs[i];
   }
-  level_ = 0;
-  refreshReducedCosts(0);
-  return true;
+  tableau_ready_ = true;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::dualReducedCosts(int l) {
+  // y solves B^T y = c_B: a basic slack of row k (column sign e_k) gives y_k = sign w_k; the
+  // structural columns give M^T y_F = c_S - A(slack rows, S)^T y_slack on the factored rows F,
+  // solved with the factors (U^T forward, then L^T backward, in pivot order).
+  S y[dim(kMaxRows)];
+  for (int i = 0; i < m_; ++i) {
+    const int j = basis_[i];
+    y[i] = j >= n_ ? slack_sign_[i] * w_(l, i) : S(0);
+  }
+  S z[dim(kMaxRows)];
+  for (int c = 0; c < nlu_; ++c) {
+    const int j = lu_col_[c];
+    S g = c_(l, j);
+    for (int i = 0; i < m_; ++i) {
+      g -= basis_[i] >= n_ ? A_(i, j) * y[i] : S(0);
+    }
+    for (int k = 0; k < c; ++k) {
+      g -= lu_(lu_row_[k], c) * z[k];
+    }
+    z[c] = g / lu_(lu_row_[c], c);
+  }
+  for (int c = nlu_ - 1; c >= 0; --c) {
+    S v = z[c];
+    for (int k = c + 1; k < nlu_; ++k) {
+      v -= lu_(lu_row_[k], c) * y[lu_row_[k]];
+    }
+    y[lu_row_[c]] = v;
+  }
+  for (int j = 0; j < n_; ++j) {
+    S r = c_(l, j);
+    for (int i = 0; i < m_; ++i) {
+      r -= y[i] * A_(i, j);
+    }
+    rc_[j] = basic_[j] ? S(0) : r;
+  }
+  for (int i = 0; i < m_; ++i) {
+    const int p = n_ + i;
+    const int q = n_ + m_ + i;
+    rc_[p] = basic_[p] ? S(0) : w_(l, i) + y[i];
+    rc_[q] = basic_[q] ? S(0) : w_(l, i) - y[i];
+  }
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
@@ -462,6 +562,17 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCo
   for (int i = 0; i < m_; ++i) {  // an elastic pair's weight, on p and on q
     rc_[n_ + i] = w_(l, i);
     rc_[n_ + m_ + i] = w_(l, i);
+  }
+  bool basic_cost = false;
+  for (int i = 0; i < m_; ++i) {
+    basic_cost = basic_cost || costOf(l, basis_[i]) != 0;
+  }
+  if (!basic_cost) {
+    return;  // (the raw costs)
+  }
+  if (!tableau_ready_) {
+    dualReducedCosts(l);
+    return;
   }
   // Usually few basic variables carry a cost on a given level.
   for (int i = 0; i < m_; ++i) {

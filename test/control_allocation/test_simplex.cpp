@@ -312,6 +312,14 @@ typename LexicographicSimplex<S, kRows, kStructs, kLevels>::Status libraryAnswer
                                                                                  int levels,
                                                                                  double* x) {
   LexicographicSimplex<S, kRows, kStructs, kLevels> lp;
+  return libraryAnswer(lp, P, levels, x);
+}
+
+// The same with a given solver (which keeps its last basis: a warm start when it is on).
+template <typename S>
+typename LexicographicSimplex<S, kRows, kStructs, kLevels>::Status libraryAnswer(
+    LexicographicSimplex<S, kRows, kStructs, kLevels>& lp, const Problem& P, int levels,
+    double* x) {
   lp.reset(P.m, P.n, levels);
   for (int i = 0; i < P.m; ++i) {
     for (int j = 0; j < P.n; ++j) {
@@ -431,4 +439,75 @@ TYPED_TEST(Simplex, LaterLevelsNeverWorsenAnEarlierOne) {
     }
   }
   EXPECT_GT(compared, 3000);  // (about 1.5 earlier levels per problem)
+}
+
+// Warm starts on sequences of problems that change a little from one solve to the next (every
+// coefficient, right-hand side and bound moved by up to 2 %, as a rate loop's demands do), and
+// sometimes a lot: each answer is optimal on every level by the oracle, as a cold solve's is. Most
+// warm solves keep the previous basis and need no pivot (the path that factors only the basis and
+// prices with its dual solution); some need pivots from it (the tableau built on the first one).
+TYPED_TEST(Simplex, WarmStartsOnChangingProblemsAreOptimalOnEveryLevelByTheOracle) {
+  using S = TypeParam;
+  std::mt19937 rng(sizeof(S) == 4 ? 31u : 32u);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto round = [](double v) { return static_cast<double>(static_cast<S>(v)); };
+  int warm_no_pivot = 0;
+  int warm_pivots = 0;
+  int solves = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    Problem P = randomProblem<S>(rng);
+    typename TestFixture::Lp lp;
+    lp.setWarmStart(true);
+    for (int step = 0; step < 10; ++step) {
+      if (step > 0) {
+        const double e = step % 5 == 0 ? 0.3 : 0.02;  // mostly small moves, now and then a jump
+        for (int i = 0; i < P.m; ++i) {
+          for (int j = 0; j < P.n; ++j) {
+            P.A[i][j] = round(P.A[i][j] + e * U(rng));
+          }
+          P.b[i] = round(P.b[i] + 3.0 * e * U(rng));
+        }
+        for (int j = 0; j < P.n; ++j) {
+          if (P.hi[j] > P.lo[j]) {
+            P.lo[j] = round(P.lo[j] + 0.25 * e * U(rng));
+            P.hi[j] = round(std::max(P.lo[j], P.hi[j] + 0.25 * e * U(rng)));
+          }
+        }
+      }
+      double x[kStructs];
+      ASSERT_EQ(libraryAnswer<S>(lp, P, P.levels, x), TestFixture::Lp::Status::Optimal)
+          << trial << " " << step;
+      ++solves;
+      if (lp.lastSolveWarm()) {
+        warm_no_pivot += lp.iterations() == 0 ? 1 : 0;
+        warm_pivots += lp.iterations() > 0 ? 1 : 0;
+      }
+      for (int j = 0; j < P.n; ++j) {
+        ASSERT_GE(x[j], P.lo[j]) << trial;
+        ASSERT_LE(x[j], P.hi[j]) << trial;
+      }
+      double reached[kLevels];
+      for (int k = 0; k < P.levels; ++k) {
+        reached[k] = P.objective(k, x);
+      }
+      std::vector<double> optimum, given_reached;
+      try {
+        optimum = textbookLevels(P, [](int, double least) { return least; });
+        given_reached = textbookLevels(P, [&](int k, double) { return reached[k]; });
+      } catch (const std::exception& e) {
+        FAIL() << "trial " << trial << ": " << e.what();
+      }
+      for (int k = 0; k < P.levels; ++k) {
+        const size_t kk = static_cast<size_t>(k);
+        ASSERT_LE(reached[k], optimum[kk] + levelTolerance<S>(optimum[kk]))
+            << "trial " << trial << " step " << step << " level " << k << " of " << P.levels;
+        ASSERT_GE(reached[k], given_reached[kk] - levelTolerance<S>(given_reached[kk]))
+            << "trial " << trial << " step " << step << " level " << k << " of " << P.levels;
+      }
+    }
+  }
+  // Both warm paths are exercised (of 6000 solves, about 4600 warm without a pivot and 400 warm
+  // with pivots).
+  EXPECT_GT(warm_no_pivot, solves / 2);
+  EXPECT_GT(warm_pivots, solves / 30);
 }

@@ -174,6 +174,12 @@ class LexicographicSimplex {
   // usable) when it is singular or a basic variable would leave its bounds.
   bool initializeFromBasis();
 
+  // The warm start factors only its basis (see initializeFromBasis); the tableau is built from it
+  // when a pivot is needed, and until then a level's reduced costs come from the basis' dual
+  // solution.
+  void buildTableau();
+  void dualReducedCosts(int l);
+
   // Fixes the candidates whose reduced cost on the finished level is significant: they are no
   // longer candidates (their multipliers become 0) until the end of the solve. Fixed-width array
   // expressions (a candidate has |up_| + inside_ = 1, anything else 0).
@@ -220,8 +226,16 @@ class LexicographicSimplex {
   bool last_warm_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
-  S rc_[dim(kPricedVars)]{};  // reduced costs on the level being optimized (0 past kMaxVars)
-  S lo_v_[dim(kMaxVars)]{};   // bounds of every variable (elastic slacks: [0, inf))
+  bool tableau_ready_{false};  // T_ holds the current basis' tableau
+  // The warm start's factors: column c of lu_ is basic structural lu_col_[c], pivoted on row
+  // lu_row_[c] (U on and right of the pivots, L's multipliers on the rows pivoted later).
+  Eigen::Matrix<S, kMaxRows, kMaxRows> lu_;
+  int lu_col_[dim(kMaxRows)]{};
+  int lu_row_[dim(kMaxRows)]{};
+  int nlu_{0};
+  S slack_sign_[dim(kMaxRows)]{};  // +1 when a slack row's basic slack is q, -1 for p
+  S rc_[dim(kPricedVars)]{};       // reduced costs on the level being optimized (0 past kMaxVars)
+  S lo_v_[dim(kMaxVars)]{};        // bounds of every variable (elastic slacks: [0, inf))
   S hi_v_[dim(kMaxVars)]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
   S basic_lo_[dim(kMaxRows)]{};  // bounds of the basic variables, by row
