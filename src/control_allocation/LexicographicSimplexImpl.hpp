@@ -259,131 +259,134 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBasis() {
-  int old_basis[dim(kMaxRows)];
-  bool slack_row[dim(kMaxRows)];  // row k's own slack p_k or q_k was basic
-  for (int i = 0; i < m_; ++i) {
-    old_basis[i] = basis_[i];
-    slack_row[i] = false;
-  }
-  for (int i = 0; i < m_; ++i) {
-    if (old_basis[i] >= n_) {
-      const int k = old_basis[i] < n_ + m_ ? old_basis[i] - n_ : old_basis[i] - n_ - m_;
-      slack_row[k] = true;
-    }
-  }
+  const int m = m_;
+  const int n = n_;
   for (int j = 0; j < kMaxVars; ++j) {
     basic_[j] = false;
   }
-  // Non-basic structurals where they were: at the same bound, or inside at the same value.
-  for (int j = 0; j < n_; ++j) {
+  // The old basic structurals (in basis order), and the rows whose own slack p_k or q_k was basic.
+  bool slack_row[dim(kMaxRows)];
+  for (int i = 0; i < m; ++i) {
+    slack_row[i] = false;
+  }
+  int nlu = 0;
+  for (int i = 0; i < m; ++i) {
+    const int j = basis_[i];
+    if (j < n) {
+      lu_col_[nlu++] = j;
+      basic_[j] = true;  // (setBasic below fills the rest)
+    } else {
+      slack_row[j < n + m ? j - n : j - n - m] = true;
+    }
+  }
+  nlu_ = nlu;
+  // Non-basic structurals where they were: at the same bound, or inside at the same value. Those
+  // away from 0 move the right-hand side.
+  int moved[dim(kMaxStruct)];
+  int nmoved = 0;
+  for (int j = 0; j < n; ++j) {
     const S lo = lo_(j);
     const S hi = hi_(j);
     lo_v_[j] = lo;
     hi_v_[j] = hi;
-    const S prev = state_[j] == kAtLower ? lo : (state_[j] == kAtUpper ? hi : value_(j));
+    const State st = state_[j];
+    const S prev = st == kAtLower ? lo : (st == kAtUpper ? hi : value_(j));
     const S v = prev < lo ? lo : (prev > hi ? hi : prev);
     value_(j) = v;
     state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
+    moved[nmoved] = j;
+    nmoved += !basic_[j] && v != 0 ? 1 : 0;
   }
-  for (int j = n_; j < n_ + 2 * m_; ++j) {
+  for (int j = n; j < n + 2 * m; ++j) {
     lo_v_[j] = 0;
     hi_v_[j] = std::numeric_limits<S>::infinity();
     value_(j) = 0;
     state_[j] = kAtLower;
   }
-  // The old basic structurals (in basis order) and the right-hand side less the non-basic
-  // structurals at their values.
-  nlu_ = 0;
-  for (int i = 0; i < m_; ++i) {
-    if (old_basis[i] < n_) {
-      lu_col_[nlu_++] = old_basis[i];
-      basic_[old_basis[i]] = true;  // (setBasic below fills the rest)
-    }
-  }
-  S rhs[dim(kMaxRows)];
-  for (int i = 0; i < m_; ++i) {
-    S r = b_(i);
-    for (int j = 0; j < n_; ++j) {
-      r -= basic_[j] ? S(0) : A_(i, j) * value_(j);
-    }
-    rhs[i] = r;
-    for (int c = 0; c < nlu_; ++c) {
-      lu_(i, c) = A_(i, lu_col_[c]);
-    }
-  }
   // Only the basis is factored (Gaussian elimination with row pivoting on the rows whose slack is
   // not basic), not the whole tableau: a call that needs no pivot never uses the tableau, and its
   // reduced costs come from the basis' dual solution. The pivot rows are those Gauss-Jordan on the
-  // tableau would choose: each column on the free row where its entry is largest.
-  bool taken[dim(kMaxRows)];
-  for (int i = 0; i < m_; ++i) {
-    taken[i] = slack_row[i];
+  // tableau would choose: each column on the free row where its entry is largest. lu_ is held by
+  // row: lu_[i][c] is row i's entry in column c (basic structural lu_col_[c]).
+  S rhs[dim(kMaxRows)];
+  int free_rows[dim(kMaxRows)];  // rows not yet pivoted on, without a basic slack
+  int nfree = 0;
+  for (int i = 0; i < m; ++i) {
+    S r = b_(i);
+    for (int k = 0; k < nmoved; ++k) {
+      r -= A_(i, moved[k]) * value_(moved[k]);
+    }
+    rhs[i] = r;
+    S* const row = lu_[i];
+    for (int c = 0; c < nlu; ++c) {
+      row[c] = A_(i, lu_col_[c]);
+    }
+    free_rows[nfree] = i;
+    nfree += slack_row[i] ? 0 : 1;
   }
   // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
   // carry more round-off than a cold start's, so it is not used.
   const S kWarmPivot = S(1e-2);
-  for (int c = 0; c < nlu_; ++c) {
-    int r = -1;
+  for (int c = 0; c < nlu; ++c) {
+    int at = -1;
     S best = kWarmPivot;
-    for (int i = 0; i < m_; ++i) {
-      const S a = std::fabs(lu_(i, c));
-      if (!taken[i] && a > best) {
-        best = a;
-        r = i;
-      }
+    for (int k = 0; k < nfree; ++k) {
+      const S a = std::fabs(lu_[free_rows[k]][c]);
+      at = a > best ? k : at;
+      best = a > best ? a : best;
     }
-    if (r < 0) {
+    if (at < 0) {
       return false;  // singular or ill-conditioned for these coefficients
     }
-    taken[r] = true;
+    const int r = free_rows[at];
+    free_rows[at] = free_rows[--nfree];
     lu_row_[c] = r;
-    const S inv = S(1) / lu_(r, c);
-    for (int i = 0; i < m_; ++i) {
-      if (taken[i]) {
-        continue;
+    const S* const prow = lu_[r];
+    const S inv = S(1) / prow[c];
+    for (int k = 0; k < nfree; ++k) {
+      S* const row = lu_[free_rows[k]];
+      const S f = row[c] * inv;
+      row[c] = f;  // (the multiplier: L below the diagonal in pivot order)
+      for (int cc = c + 1; cc < nlu; ++cc) {
+        row[cc] -= f * prow[cc];
       }
-      const S f = lu_(i, c) * inv;
-      lu_(i, c) = f;  // (the multiplier: L below the diagonal in pivot order)
-      for (int k = c + 1; k < nlu_; ++k) {
-        lu_(i, k) -= f * lu_(r, k);
-      }
-      rhs[i] -= f * rhs[r];
+      rhs[free_rows[k]] -= f * rhs[r];
     }
   }
   // Back substitution: the basic structurals' values.
   S xb[dim(kMaxRows)];
-  for (int c = nlu_ - 1; c >= 0; --c) {
-    const int r = lu_row_[c];
-    S v = rhs[r];
-    for (int k = c + 1; k < nlu_; ++k) {
-      v -= lu_(r, k) * xb[k];
+  const S tol = S(0.1) * SimplexTolerances<S>::pivot;
+  for (int c = nlu - 1; c >= 0; --c) {
+    const S* const row = lu_[lu_row_[c]];
+    S v = rhs[lu_row_[c]];
+    for (int k = c + 1; k < nlu; ++k) {
+      v -= row[k] * xb[k];
     }
-    xb[c] = v / lu_(r, c);
+    xb[c] = v / row[c];
     // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
     // round-off only: x() clamps into the bounds, which would break the rows by as much.)
     const int j = lu_col_[c];
-    const S tol = S(0.1) * SimplexTolerances<S>::pivot;
     if (xb[c] < lo_(j) - tol || xb[c] > hi_(j) + tol) {
       return false;
     }
   }
-  for (int c = 0; c < nlu_; ++c) {
+  for (int c = 0; c < nlu; ++c) {
     setBasic(lu_row_[c], lu_col_[c]);
     beta_(lu_row_[c]) = xb[c];
   }
   // A slack row keeps the slack of the sign that is feasible (as in initialize): its value is the
   // row's residual.
-  for (int i = 0; i < m_; ++i) {
+  for (int i = 0; i < m; ++i) {
     if (!slack_row[i]) {
       continue;
     }
-    S r = b_(i);
-    for (int j = 0; j < n_; ++j) {
-      r -= A_(i, j) * (basic_[j] ? beta_(row_[j]) : value_(j));
+    S r = rhs[i];
+    for (int c = 0; c < nlu; ++c) {
+      r -= A_(i, lu_col_[c]) * xb[c];
     }
     const S sign = r >= 0 ? S(1) : S(-1);
     slack_sign_[i] = sign;
-    setBasic(i, sign > 0 ? n_ + m_ + i : n_ + i);
+    setBasic(i, sign > 0 ? n + m + i : n + i);
     beta_(i) = sign * r;
   }
   tableau_ready_ = false;
@@ -442,42 +445,54 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::dualReducedCosts
   // y solves B^T y = c_B: a basic slack of row k (column sign e_k) gives y_k = sign w_k; the
   // structural columns give M^T y_F = c_S - A(slack rows, S)^T y_slack on the factored rows F,
   // solved with the factors (U^T forward, then L^T backward, in pivot order).
+  const int m = m_;
+  const int n = n_;
+  const int nlu = nlu_;
   S y[dim(kMaxRows)];
-  for (int i = 0; i < m_; ++i) {
-    const int j = basis_[i];
-    y[i] = j >= n_ ? slack_sign_[i] * w_(l, i) : S(0);
+  int ys[dim(kMaxRows)];  // rows with a basic slack that has a weight on this level
+  int nys = 0;
+  for (int i = 0; i < m; ++i) {
+    const bool slack = basis_[i] >= n;
+    y[i] = slack ? slack_sign_[i] * w_(l, i) : S(0);
+    ys[nys] = i;
+    nys += slack && y[i] != 0 ? 1 : 0;
   }
   S z[dim(kMaxRows)];
-  for (int c = 0; c < nlu_; ++c) {
+  for (int c = 0; c < nlu; ++c) {
     const int j = lu_col_[c];
     S g = c_(l, j);
-    for (int i = 0; i < m_; ++i) {
-      g -= basis_[i] >= n_ ? A_(i, j) * y[i] : S(0);
+    for (int k = 0; k < nys; ++k) {
+      g -= A_(ys[k], j) * y[ys[k]];
     }
     for (int k = 0; k < c; ++k) {
-      g -= lu_(lu_row_[k], c) * z[k];
+      g -= lu_[lu_row_[k]][c] * z[k];
     }
-    z[c] = g / lu_(lu_row_[c], c);
+    z[c] = g / lu_[lu_row_[c]][c];
   }
-  for (int c = nlu_ - 1; c >= 0; --c) {
+  for (int c = nlu - 1; c >= 0; --c) {
     S v = z[c];
-    for (int k = c + 1; k < nlu_; ++k) {
-      v -= lu_(lu_row_[k], c) * y[lu_row_[k]];
+    for (int k = c + 1; k < nlu; ++k) {
+      v -= lu_[lu_row_[k]][c] * y[lu_row_[k]];
     }
     y[lu_row_[c]] = v;
   }
-  for (int j = 0; j < n_; ++j) {
+  for (int j = 0; j < n; ++j) {
     S r = c_(l, j);
-    for (int i = 0; i < m_; ++i) {
+    for (int i = 0; i < m; ++i) {
       r -= y[i] * A_(i, j);
     }
     rc_[j] = basic_[j] ? S(0) : r;
   }
-  for (int i = 0; i < m_; ++i) {
-    const int p = n_ + i;
-    const int q = n_ + m_ + i;
-    rc_[p] = basic_[p] ? S(0) : w_(l, i) + y[i];
-    rc_[q] = basic_[q] ? S(0) : w_(l, i) - y[i];
+  S* const rp = rc_ + n;
+  S* const rq = rc_ + n + m;
+  for (int i = 0; i < m; ++i) {
+    const S w = w_(l, i);
+    rp[i] = w + y[i];
+    rq[i] = w - y[i];
+  }
+  for (int i = 0; i < m; ++i) {  // (a basic slack's reduced cost is 0)
+    const int j = basis_[i];
+    rc_[j] = j >= n ? S(0) : rc_[j];
   }
 }
 

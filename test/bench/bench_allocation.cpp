@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -112,6 +114,19 @@ void flightSequence(benchmark::State& state, bool warm) {
     return;
   }
   a.setWarmStart(warm);
+  // FULLACT_FLIGHT_DEMANDS=FILE writes the sequence (torque xyz, thrust xyz per line, normalized),
+  // for benchmarks outside this binary (the side-by-side one with the paper's fork).
+  if (const char* path = std::getenv("FULLACT_FLIGHT_DEMANDS")) {
+    if (FILE* f = std::fopen(path, "w")) {
+      for (const test::FlightDemand& d : seq) {
+        std::fprintf(f, "%.9g %.9g %.9g %.9g %.9g %.9g\n", static_cast<double>(d.torque.x()),
+                     static_cast<double>(d.torque.y()), static_cast<double>(d.torque.z()),
+                     static_cast<double>(d.thrust.x()), static_cast<double>(d.thrust.y()),
+                     static_cast<double>(d.thrust.z()));
+      }
+      std::fclose(f);
+    }
+  }
   size_t saturated = 0;
   for (const test::FlightDemand& d : seq) {
     saturated += a.allocate(d.torque, d.thrust).saturated ? 1u : 0u;

@@ -228,8 +228,8 @@ class LexicographicSimplex {
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
   bool tableau_ready_{false};  // T_ holds the current basis' tableau
   // The warm start's factors: column c of lu_ is basic structural lu_col_[c], pivoted on row
-  // lu_row_[c] (U on and right of the pivots, L's multipliers on the rows pivoted later).
-  Eigen::Matrix<S, kMaxRows, kMaxRows> lu_;
+  // lu_row_[c] (by row: U on and right of the pivots, L's multipliers on the rows pivoted later).
+  S lu_[dim(kMaxRows)][dim(kMaxRows)]{};
   int lu_col_[dim(kMaxRows)]{};
   int lu_row_[dim(kMaxRows)]{};
   int nlu_{0};
