@@ -600,36 +600,36 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCo
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::subtractRow(S f, int i) {
-  // The products first, over the full fixed-width row into a local array (vectorized, and not
+  // The products first, over the row's stored width into a local array (vectorized, and not
   // aliasing rc_), then the same sums as element by element.
   const S* const ti = T_.data() + i * kMaxCols;
+  const int width = width_;
   S t[dim(kMaxCols)];
-  for (int j = 0; j < kMaxCols; ++j) {
+  for (int j = 0; j < width; ++j) {
     t[j] = f * ti[j];
   }
   for (int j = 0; j < n_; ++j) {
     rc_[j] -= t[j];
   }
-  // p's and q's entries, in fixed-width loops (past m_ the row's entries are 0).
+  // p's and q's entries (p's tableau entries are minus q's).
   S* const rp = rc_ + n_;
-  const S* const ts = t + n_;
-  for (int k = 0; k < kMaxRows; ++k) {
-    rp[k] += ts[k];
-  }
   S* const rq = rc_ + n_ + m_;
-  for (int k = 0; k < kMaxRows; ++k) {
+  const S* const ts = t + n_;
+  for (int k = 0; k < m_; ++k) {
+    rp[k] += ts[k];
     rq[k] -= ts[k];
   }
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int q, const S* col) {
-  // Full fixed-width rows (the unused columns are 0 and stay 0): a constant trip count the
-  // compiler vectorizes, with the same per-element arithmetic.
+  // Rows over their stored width (the columns in use rounded up to four; the unused ones are 0 and
+  // stay 0), which the compiler vectorizes, with the same per-element arithmetic.
+  const int width = width_;
   const S inv = S(1) / col[r];
   S* const trow = T_.data() + r * kMaxCols;
   S tr[dim(kMaxCols)];  // (a copy: provably not aliasing the rows updated below)
-  for (int j = 0; j < kMaxCols; ++j) {
+  for (int j = 0; j < width; ++j) {
     trow[j] *= inv;
     tr[j] = trow[j];
   }
@@ -639,7 +639,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int
       continue;
     }
     S* const ti = T_.data() + i * kMaxCols;
-    for (int j = 0; j < kMaxCols; ++j) {
+    for (int j = 0; j < width; ++j) {
       ti[j] -= f * tr[j];
     }
   }

@@ -67,6 +67,8 @@ class LexicographicSimplex {
     }
     m_ = rows;
     n_ = structs;
+    const int used = (structs + rows + 3) / 4 * 4;  // (see width_)
+    width_ = used < kMaxCols ? used : kMaxCols;
     levels_ = levels;
     A_.setZero();
     b_.setZero();
@@ -211,6 +213,7 @@ class LexicographicSimplex {
 
   int m_{0};
   int n_{0};
+  int width_{kMaxCols};  // stored tableau columns in use, rounded up to four (the pivot's width)
   int levels_{1};
   int iterations_{0};
   Eigen::Matrix<S, kMaxRows, kMaxStruct> A_;
