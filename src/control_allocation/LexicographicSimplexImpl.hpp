@@ -92,6 +92,13 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
       }
       continue;
     }
+    if (!tableau_ready_) {
+      // The warm start's first pivot: the tableau is built now (most warm solves need none), and
+      // the level priced again on its reduced costs.
+      buildTableau();
+      refreshReducedCosts(level_);
+      continue;
+    }
     fresh = false;
     moved = true;
     ++iterations_;
@@ -245,140 +252,248 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
     setBasic(i, r >= 0 ? n_ + m_ + i : n_ + i);
     beta_(i) = sign * r;
   }
+  tableau_ready_ = true;
   level_ = 0;
   refreshReducedCosts(0);
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBasis() {
-  int old_basis[dim(kMaxRows)];
-  bool slack_row[dim(kMaxRows)];  // row i's basic variable was one of its own slacks p_i, q_i
-  for (int i = 0; i < m_; ++i) {
-    old_basis[i] = basis_[i];
-    slack_row[i] = false;
-  }
-  for (int i = 0; i < m_; ++i) {
-    if (old_basis[i] >= n_) {
-      const int k = old_basis[i] < n_ + m_ ? old_basis[i] - n_ : old_basis[i] - n_ - m_;
-      slack_row[k] = true;
-    }
-  }
+  const int m = m_;
+  const int n = n_;
   for (int j = 0; j < kMaxVars; ++j) {
     basic_[j] = false;
   }
-  // Non-basic structurals where they were: at the same bound, or inside at the same value.
-  for (int j = 0; j < n_; ++j) {
+  // The old basic structurals (in basis order), and the rows whose own slack p_k or q_k was basic.
+  bool slack_row[dim(kMaxRows)];
+  for (int i = 0; i < m; ++i) {
+    slack_row[i] = false;
+  }
+  int nlu = 0;
+  for (int i = 0; i < m; ++i) {
+    const int j = basis_[i];
+    if (j < n) {
+      lu_col_[nlu++] = j;
+      basic_[j] = true;  // (setBasic below fills the rest)
+    } else {
+      slack_row[j < n + m ? j - n : j - n - m] = true;
+    }
+  }
+  nlu_ = nlu;
+  // Non-basic structurals where they were: at the same bound, or inside at the same value. Those
+  // away from 0 move the right-hand side.
+  int moved[dim(kMaxStruct)];
+  int nmoved = 0;
+  for (int j = 0; j < n; ++j) {
     const S lo = lo_(j);
     const S hi = hi_(j);
     lo_v_[j] = lo;
     hi_v_[j] = hi;
-    const S prev = state_[j] == kAtLower ? lo : (state_[j] == kAtUpper ? hi : value_(j));
+    const State st = state_[j];
+    const S prev = st == kAtLower ? lo : (st == kAtUpper ? hi : value_(j));
     const S v = prev < lo ? lo : (prev > hi ? hi : prev);
     value_(j) = v;
     state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
+    moved[nmoved] = j;
+    nmoved += !basic_[j] && v != 0 ? 1 : 0;
   }
-  for (int j = n_; j < n_ + 2 * m_; ++j) {
+  for (int j = n; j < n + 2 * m; ++j) {
     lo_v_[j] = 0;
     hi_v_[j] = std::numeric_limits<S>::infinity();
     value_(j) = 0;
     state_[j] = kAtLower;
   }
-  // [A | I], and the right-hand side less the non-basic structurals at their values (the basic
-  // ones' values are that right-hand side after the elimination).
-  for (int i = 0; i < m_; ++i) {
-    if (old_basis[i] < n_) {
-      basic_[old_basis[i]] = true;  // (setBasic below fills the rest)
+  // Only the basis is factored (Gaussian elimination with row pivoting on the rows whose slack is
+  // not basic), not the whole tableau: a call that needs no pivot never uses the tableau, and its
+  // reduced costs come from the basis' dual solution. The pivot rows are those Gauss-Jordan on the
+  // tableau would choose: each column on the free row where its entry is largest. lu_ is held by
+  // row: lu_[i][c] is row i's entry in column c (basic structural lu_col_[c]).
+  S rhs[dim(kMaxRows)];
+  int free_rows[dim(kMaxRows)];  // rows not yet pivoted on, without a basic slack
+  int nfree = 0;
+  for (int i = 0; i < m; ++i) {
+    S r = b_(i);
+    for (int k = 0; k < nmoved; ++k) {
+      r -= A_(i, moved[k]) * value_(moved[k]);
+    }
+    rhs[i] = r;
+    S* const row = lu_[i];
+    for (int c = 0; c < nlu; ++c) {
+      row[c] = A_(i, lu_col_[c]);
+    }
+    free_rows[nfree] = i;
+    nfree += slack_row[i] ? 0 : 1;
+  }
+  // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
+  // carry more round-off than a cold start's, so it is not used.
+  const S kWarmPivot = S(1e-2);
+  for (int c = 0; c < nlu; ++c) {
+    int at = -1;
+    S best = kWarmPivot;
+    for (int k = 0; k < nfree; ++k) {
+      const S a = std::fabs(lu_[free_rows[k]][c]);
+      at = a > best ? k : at;
+      best = a > best ? a : best;
+    }
+    if (at < 0) {
+      return false;  // singular or ill-conditioned for these coefficients
+    }
+    const int r = free_rows[at];
+    free_rows[at] = free_rows[--nfree];
+    lu_row_[c] = r;
+    const S* const prow = lu_[r];
+    const S inv = S(1) / prow[c];
+    for (int k = 0; k < nfree; ++k) {
+      S* const row = lu_[free_rows[k]];
+      const S f = row[c] * inv;
+      row[c] = f;  // (the multiplier: L below the diagonal in pivot order)
+      for (int cc = c + 1; cc < nlu; ++cc) {
+        row[cc] -= f * prow[cc];
+      }
+      rhs[free_rows[k]] -= f * rhs[r];
     }
   }
-  S rhs[dim(kMaxRows)];
+  // Back substitution: the basic structurals' values.
+  S xb[dim(kMaxRows)];
+  const S tol = S(0.1) * SimplexTolerances<S>::pivot;
+  for (int c = nlu - 1; c >= 0; --c) {
+    const S* const row = lu_[lu_row_[c]];
+    S v = rhs[lu_row_[c]];
+    for (int k = c + 1; k < nlu; ++k) {
+      v -= row[k] * xb[k];
+    }
+    xb[c] = v / row[c];
+    // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
+    // round-off only: x() clamps into the bounds, which would break the rows by as much.)
+    const int j = lu_col_[c];
+    if (xb[c] < lo_(j) - tol || xb[c] > hi_(j) + tol) {
+      return false;
+    }
+  }
+  for (int c = 0; c < nlu; ++c) {
+    setBasic(lu_row_[c], lu_col_[c]);
+    beta_(lu_row_[c]) = xb[c];
+  }
+  // A slack row keeps the slack of the sign that is feasible (as in initialize): its value is the
+  // row's residual.
+  for (int i = 0; i < m; ++i) {
+    if (!slack_row[i]) {
+      continue;
+    }
+    S r = rhs[i];
+    for (int c = 0; c < nlu; ++c) {
+      r -= A_(i, lu_col_[c]) * xb[c];
+    }
+    const S sign = r >= 0 ? S(1) : S(-1);
+    slack_sign_[i] = sign;
+    setBasic(i, sign > 0 ? n + m + i : n + i);
+    beta_(i) = sign * r;
+  }
+  tableau_ready_ = false;
+  level_ = 0;
+  refreshReducedCosts(0);
+  return true;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::buildTableau() {
+  // [A | I], then Gauss-Jordan on the basic structurals' columns at the rows the factorization
+  // chose; a slack row is negated when its basic slack is p (column -e_i).
+  const int used = n_ + m_;  // (the stored columns past these are 0)
   for (int i = 0; i < m_; ++i) {
-    S r = b_(i);
     for (int j = 0; j < n_; ++j) {
       T_(i, j) = A_(i, j);
-      r -= basic_[j] ? S(0) : A_(i, j) * value_(j);
     }
     for (int k = 0; k < m_; ++k) {
       T_(i, n_ + k) = k == i ? S(1) : S(0);
     }
-    rhs[i] = r;
   }
-  // Gauss-Jordan on the old basic structural columns, each on the free row (not a slack's, not yet
-  // pivoted) where its entry is largest. A slack's unit column stays untouched, since its row is
-  // never a pivot row.
-  bool taken[dim(kMaxRows)];
-  for (int i = 0; i < m_; ++i) {
-    taken[i] = slack_row[i];
-  }
-  const S ptol = SimplexTolerances<S>::pivot;
-  const int used = n_ + m_;  // (the stored columns past these are 0)
-  // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
-  // carry more round-off than a cold start's, so it is not used.
-  const S kWarmPivot = S(1e-2);
-  for (int b = 0; b < m_; ++b) {
-    const int j = old_basis[b];
-    if (j >= n_) {
-      continue;
-    }
-    int r = -1;
-    S best = kWarmPivot;
-    for (int i = 0; i < m_; ++i) {
-      const S a = std::fabs(T_(i, j));
-      if (!taken[i] && a > best) {
-        best = a;
-        r = i;
-      }
-    }
-    if (r < 0) {
-      return false;  // singular or ill-conditioned for these coefficients
-    }
-    taken[r] = true;
+  for (int c = 0; c < nlu_; ++c) {
+    const int r = lu_row_[c];
+    const int j = lu_col_[c];
     const S inv = S(1) / T_(r, j);
     S* const trow = T_.data() + r * kMaxCols;
-    for (int c = 0; c < used; ++c) {
-      trow[c] *= inv;
+    for (int k = 0; k < used; ++k) {
+      trow[k] *= inv;
     }
-    rhs[r] *= inv;
     for (int i = 0; i < m_; ++i) {
       const S f = T_(i, j);
       if (i == r || f == 0) {
         continue;
       }
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < used; ++c) {
-        ti[c] -= f * trow[c];
+      for (int k = 0; k < used; ++k) {
+        ti[k] -= f * trow[k];
       }
-      rhs[i] -= f * rhs[r];
       T_(i, j) = 0;
     }
     T_(r, j) = 1;
-    setBasic(r, j);
   }
   for (int i = 0; i < m_; ++i) {
-    if (!slack_row[i]) {
-      // A basic structural out of its bounds: this basis is not feasible here. (The tolerance is
-      // round-off only: x() clamps into the bounds, which would break the rows by as much.)
-      const int j = basis_[i];
-      const S tol = S(0.1) * ptol;
-      if (rhs[i] < lo_(j) - tol || rhs[i] > hi_(j) + tol) {
-        return false;
-      }
-      beta_(i) = rhs[i];
-      continue;
-    }
-    // A slack row keeps the slack of the sign that is feasible (as in initialize).
-    const S sign = rhs[i] >= 0 ? S(1) : S(-1);
-    if (sign < 0) {
+    if (basis_[i] >= n_ && basis_[i] < n_ + m_) {  // p_i basic
       S* const ti = T_.data() + i * kMaxCols;
-      for (int c = 0; c < used; ++c) {
-        ti[c] = -ti[c];
+      for (int k = 0; k < used; ++k) {
+        ti[k] = -ti[k];
       }
     }
-    setBasic(i, sign > 0 ? n_ + m_ + i : n_ + i);
-    beta_(i) = sign * rhs[i];
   }
-  level_ = 0;
-  refreshReducedCosts(0);
-  return true;
+  tableau_ready_ = true;
+}
+
+template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
+void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::dualReducedCosts(int l) {
+  // y solves B^T y = c_B: a basic slack of row k (column sign e_k) gives y_k = sign w_k; the
+  // structural columns give M^T y_F = c_S - A(slack rows, S)^T y_slack on the factored rows F,
+  // solved with the factors (U^T forward, then L^T backward, in pivot order).
+  const int m = m_;
+  const int n = n_;
+  const int nlu = nlu_;
+  S y[dim(kMaxRows)];
+  int ys[dim(kMaxRows)];  // rows with a basic slack that has a weight on this level
+  int nys = 0;
+  for (int i = 0; i < m; ++i) {
+    const bool slack = basis_[i] >= n;
+    y[i] = slack ? slack_sign_[i] * w_(l, i) : S(0);
+    ys[nys] = i;
+    nys += slack && y[i] != 0 ? 1 : 0;
+  }
+  S z[dim(kMaxRows)];
+  for (int c = 0; c < nlu; ++c) {
+    const int j = lu_col_[c];
+    S g = c_(l, j);
+    for (int k = 0; k < nys; ++k) {
+      g -= A_(ys[k], j) * y[ys[k]];
+    }
+    for (int k = 0; k < c; ++k) {
+      g -= lu_[lu_row_[k]][c] * z[k];
+    }
+    z[c] = g / lu_[lu_row_[c]][c];
+  }
+  for (int c = nlu - 1; c >= 0; --c) {
+    S v = z[c];
+    for (int k = c + 1; k < nlu; ++k) {
+      v -= lu_[lu_row_[k]][c] * y[lu_row_[k]];
+    }
+    y[lu_row_[c]] = v;
+  }
+  for (int j = 0; j < n; ++j) {
+    S r = c_(l, j);
+    for (int i = 0; i < m; ++i) {
+      r -= y[i] * A_(i, j);
+    }
+    rc_[j] = basic_[j] ? S(0) : r;
+  }
+  S* const rp = rc_ + n;
+  S* const rq = rc_ + n + m;
+  for (int i = 0; i < m; ++i) {
+    const S w = w_(l, i);
+    rp[i] = w + y[i];
+    rq[i] = w - y[i];
+  }
+  for (int i = 0; i < m; ++i) {  // (a basic slack's reduced cost is 0)
+    const int j = basis_[i];
+    rc_[j] = j >= n ? S(0) : rc_[j];
+  }
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
@@ -463,6 +578,17 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCo
     rc_[n_ + i] = w_(l, i);
     rc_[n_ + m_ + i] = w_(l, i);
   }
+  bool basic_cost = false;
+  for (int i = 0; i < m_; ++i) {
+    basic_cost = basic_cost || costOf(l, basis_[i]) != 0;
+  }
+  if (!basic_cost) {
+    return;  // (the raw costs)
+  }
+  if (!tableau_ready_) {
+    dualReducedCosts(l);
+    return;
+  }
   // Usually few basic variables carry a cost on a given level.
   for (int i = 0; i < m_; ++i) {
     const S cb = costOf(l, basis_[i]);
@@ -474,36 +600,36 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCo
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::subtractRow(S f, int i) {
-  // The products first, over the full fixed-width row into a local array (vectorized, and not
+  // The products first, over the row's stored width into a local array (vectorized, and not
   // aliasing rc_), then the same sums as element by element.
   const S* const ti = T_.data() + i * kMaxCols;
+  const int width = width_;
   S t[dim(kMaxCols)];
-  for (int j = 0; j < kMaxCols; ++j) {
+  for (int j = 0; j < width; ++j) {
     t[j] = f * ti[j];
   }
   for (int j = 0; j < n_; ++j) {
     rc_[j] -= t[j];
   }
-  // p's and q's entries, in fixed-width loops (past m_ the row's entries are 0).
+  // p's and q's entries (p's tableau entries are minus q's).
   S* const rp = rc_ + n_;
-  const S* const ts = t + n_;
-  for (int k = 0; k < kMaxRows; ++k) {
-    rp[k] += ts[k];
-  }
   S* const rq = rc_ + n_ + m_;
-  for (int k = 0; k < kMaxRows; ++k) {
+  const S* const ts = t + n_;
+  for (int k = 0; k < m_; ++k) {
+    rp[k] += ts[k];
     rq[k] -= ts[k];
   }
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int q, const S* col) {
-  // Full fixed-width rows (the unused columns are 0 and stay 0): a constant trip count the
-  // compiler vectorizes, with the same per-element arithmetic.
+  // Rows over their stored width (the columns in use rounded up to four; the unused ones are 0 and
+  // stay 0), which the compiler vectorizes, with the same per-element arithmetic.
+  const int width = width_;
   const S inv = S(1) / col[r];
   S* const trow = T_.data() + r * kMaxCols;
   S tr[dim(kMaxCols)];  // (a copy: provably not aliasing the rows updated below)
-  for (int j = 0; j < kMaxCols; ++j) {
+  for (int j = 0; j < width; ++j) {
     trow[j] *= inv;
     tr[j] = trow[j];
   }
@@ -513,7 +639,7 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::pivot(int r, int
       continue;
     }
     S* const ti = T_.data() + i * kMaxCols;
-    for (int j = 0; j < kMaxCols; ++j) {
+    for (int j = 0; j < width; ++j) {
       ti[j] -= f * tr[j];
     }
   }

@@ -67,6 +67,8 @@ class LexicographicSimplex {
     }
     m_ = rows;
     n_ = structs;
+    const int used = (structs + rows + 3) / 4 * 4;  // (see width_)
+    width_ = used < kMaxCols ? used : kMaxCols;
     levels_ = levels;
     A_.setZero();
     b_.setZero();
@@ -174,6 +176,12 @@ class LexicographicSimplex {
   // usable) when it is singular or a basic variable would leave its bounds.
   bool initializeFromBasis();
 
+  // The warm start factors only its basis (see initializeFromBasis); the tableau is built from it
+  // when a pivot is needed, and until then a level's reduced costs come from the basis' dual
+  // solution.
+  void buildTableau();
+  void dualReducedCosts(int l);
+
   // Fixes the candidates whose reduced cost on the finished level is significant: they are no
   // longer candidates (their multipliers become 0) until the end of the solve. Fixed-width array
   // expressions (a candidate has |up_| + inside_ = 1, anything else 0).
@@ -205,6 +213,7 @@ class LexicographicSimplex {
 
   int m_{0};
   int n_{0};
+  int width_{kMaxCols};  // stored tableau columns in use, rounded up to four (the pivot's width)
   int levels_{1};
   int iterations_{0};
   Eigen::Matrix<S, kMaxRows, kMaxStruct> A_;
@@ -220,8 +229,16 @@ class LexicographicSimplex {
   bool last_warm_{false};
 
   Eigen::Matrix<S, kMaxRows, kMaxCols, Eigen::RowMajor> T_;
-  S rc_[dim(kPricedVars)]{};  // reduced costs on the level being optimized (0 past kMaxVars)
-  S lo_v_[dim(kMaxVars)]{};   // bounds of every variable (elastic slacks: [0, inf))
+  bool tableau_ready_{false};  // T_ holds the current basis' tableau
+  // The warm start's factors: column c of lu_ is basic structural lu_col_[c], pivoted on row
+  // lu_row_[c] (by row: U on and right of the pivots, L's multipliers on the rows pivoted later).
+  S lu_[dim(kMaxRows)][dim(kMaxRows)]{};
+  int lu_col_[dim(kMaxRows)]{};
+  int lu_row_[dim(kMaxRows)]{};
+  int nlu_{0};
+  S slack_sign_[dim(kMaxRows)]{};  // +1 when a slack row's basic slack is q, -1 for p
+  S rc_[dim(kPricedVars)]{};       // reduced costs on the level being optimized (0 past kMaxVars)
+  S lo_v_[dim(kMaxVars)]{};        // bounds of every variable (elastic slacks: [0, inf))
   S hi_v_[dim(kMaxVars)]{};
   Eigen::Matrix<S, kMaxRows, 1> beta_;
   S basic_lo_[dim(kMaxRows)]{};  // bounds of the basic variables, by row
