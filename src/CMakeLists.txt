@@ -68,6 +68,7 @@ fullact_add_module(control_allocation
           control_allocation/ControlAllocator.cpp control_allocation/AttainableThrust.cpp
           control_allocation/ControlAllocationConfig.cpp
           control_allocation/ActuatorEffectivenessRotors.cpp
+          control_allocation/ZeroTorqueThrust.cpp
   DEPENDS lateral_limit parameters)
 fullact_add_module(motion_planning
   SOURCES motion_planning/VelocitySmoothing.cpp motion_planning/PositionSmoothing.cpp
@@ -82,6 +83,9 @@ fullact_add_module(derivative_estimator SOURCES derivative_estimator/DerivativeE
 fullact_add_module(failure_detector
   SOURCES failure_detector/FailureDetector.cpp failure_detector/FailureDetectorConfig.cpp
   DEPENDS parameters)
+fullact_add_module(failure_flight
+  SOURCES failure_flight/FailureFlight.cpp failure_flight/FailureFlightConfig.cpp
+  DEPENDS parameters control_allocation)
 fullact_add_module(navigator
   SOURCES navigator/Mission.cpp navigator/Navigator.cpp navigator/NavigatorConfig.cpp
   DEPENDS parameters)
@@ -99,6 +103,6 @@ fullact_add_module(flight_controller
           flight_controller/FlightControllerFailures.cpp
   DEPENDS parameters lateral_limit position_control attitude_setpoint thrust_setpoint
           attitude_control rate_control control_allocation commander derivative_estimator
-          failure_detector navigator flight_tasks)
+          failure_detector failure_flight navigator flight_tasks)
 
 set(FULLACT_MODULES ${FULLACT_MODULES} PARENT_SCOPE)

@@ -57,12 +57,11 @@ Result ActuatorEffectivenessRotors::loadIncremental(const ParameterStore& store)
   return r;
 }
 
-Result ActuatorEffectivenessRotors::setFailedRotors(uint32_t mask) {
-  if (mask == effectiveness_.failedRotors() && effectiveness_.valid()) {
-    return Result::success();
-  }
-  const Result r = effectiveness_.setFailedRotors(mask);
-  if (r) {
+Result ActuatorEffectivenessRotors::setFailedRotors(uint32_t mask, float failed_min) {
+  const uint32_t before = effectiveness_.failedRotors();
+  const Effectiveness::RotorVector lo = effectiveness_.uMin();
+  const Result r = effectiveness_.setFailedRotors(mask, failed_min);
+  if (r && (mask != before || effectiveness_.uMin() != lo)) {
     startRebuild();
   }
   return r;

@@ -56,14 +56,17 @@ Result Effectiveness::setGeometry(const AirframeGeometry& g) {
   return setFailedRotors(0);
 }
 
-Result Effectiveness::setFailedRotors(uint32_t mask) {
+Result Effectiveness::setFailedRotors(uint32_t mask, float failed_min) {
   if (count_ == 0) {
     return Result::failure("effectiveness has no valid geometry");
   }
   if (count_ < 32 && (mask >> count_) != 0u) {
     return Result::failure("failed-rotor mask names a rotor that is not configured");
   }
-  if (mask == failed_) {
+  if (!(failed_min >= 0.f)) {
+    return Result::failure("failed-rotor minimum must be >= 0");
+  }
+  if (mask == failed_ && failed_min == failed_min_) {
     return Result::success();
   }
   Matrix phys = Matrix::Zero();
@@ -77,7 +80,7 @@ Result Effectiveness::setFailedRotors(uint32_t mask) {
     const Vec3 force = r.ct * r.axis.normalized();
     phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
     phys.block<3, 1>(3, i) = force;
-    lo(i) = r.bidirectional ? -1.f : r.u_min;
+    lo(i) = r.bidirectional ? -1.f : (mask != 0u ? std::fmin(r.u_min, failed_min) : r.u_min);
     hi(i) = 1.f;
   }
   Matrix norm = phys;
@@ -89,6 +92,7 @@ Result Effectiveness::setFailedRotors(uint32_t mask) {
   u_min_ = lo;
   u_max_ = hi;
   failed_ = mask;
+  failed_min_ = failed_min;
   return Result::success();
 }
 

@@ -90,6 +90,8 @@ Result FlightController::applyParameters() {
     keepFirst(r, allocator_.setParams(c.allocation));
     keepFirst(r, commander_.setParams(c.commander));
     keepFirst(r, failure_detector_.setParams(c.failure_detector));
+    keepFirst(r, failure_flight_.setParams(c.failure_flight));
+    if (initialized_ && failedRotors() != 0u) keepFirst(r, setFailedRotors(failedRotors()));
     keepFirst(r, navigator_.setParams(c.navigator));
     keepFirst(r, modes_.setParams(c.tasks));
     keepFirst(r, airframe_.setConstantLimit(fc.lat_max));  // >= 0 a constant, else the table
@@ -185,9 +187,7 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   thrust_ned_ = position_control_.thrustSetpoint();
   yaw_sp_ = position_control_.yawSetpoint();
   yawspeed_sp_ = position_control_.yawspeedSetpoint();
-  if (!std::isfinite(yaw_sp_)) {
-    yaw_sp_ = 0.f;
-  }
+  if (!std::isfinite(yaw_sp_)) yaw_sp_ = 0.f;
   pose_sp_ = sp.hasAttitude() ? Quat(sp.attitude.normalized()) : quatFromYaw(yaw_sp_);
   out_.velocity_sp = position_control_.velocitySetpoint();
   out_.acceleration_sp = position_control_.accelerationSetpoint();
@@ -208,6 +208,7 @@ void FlightController::runAttitude(float dt, const VehicleState& state) {
   // rate only).
   out_.thrust_sp = thrust_generator_.update(thrust_ned_, out_.attitude_sp.q, state.attitude);
   thrust_body_sp_ = out_.thrust_sp.thrust_body;
+  if (failure_flight_.active()) flyFailure(state);
   // Anti-windup: only a cut no tilt can undo counts (a prescribed attitude with the guard off held
   // against the lateral limit); every other shortfall is for the integrator to ask past.
   const AttitudeStrategy s = out_.attitude_sp.strategy;
@@ -225,7 +226,8 @@ void FlightController::runAttitude(float dt, const VehicleState& state) {
 
 void FlightController::runRate(float dt, const VehicleState& state) {
   const Vec3& ang_accel = angular_acceleration_.update(dt, state.body_rates);
-  const Vec3 torque = rate_control_.update(state.body_rates, rate_sp_, ang_accel, dt, false);
+  const Vec3 rate_sp = failure_flight_.rateSetpoint(rate_sp_, state.body_rates);
+  const Vec3 torque = rate_control_.update(state.body_rates, rate_sp, ang_accel, dt, false);
   const AllocationOutput a = allocator_.allocate(torque, thrust_body_sp_);
   rate_control_.setSaturationStatus(torqueSaturation(a));
   out_.u = a.u;

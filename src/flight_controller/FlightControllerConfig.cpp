@@ -20,10 +20,10 @@ Result FlightControllerParams::validate() const {
 
 Result FlightControllerConfig::validate() const {
   const Result parts[] = {
-      controller.validate(),      position.validate(),        attitude_setpoint.validate(),
-      thrust_setpoint.validate(), attitude.validate(),        rate.validate(),
-      allocation.validate(),      commander.validate(),       navigator.validate(),
-      tasks.validate(),           failure_detector.validate()};
+      controller.validate(),      position.validate(),         attitude_setpoint.validate(),
+      thrust_setpoint.validate(), attitude.validate(),         rate.validate(),
+      allocation.validate(),      commander.validate(),        navigator.validate(),
+      tasks.validate(),           failure_detector.validate(), failure_flight.validate()};
   for (const Result& r : parts) {
     if (!r) {
       return r;
@@ -51,6 +51,7 @@ void readParams(const ParameterStore& store, FlightControllerConfig& out) {
   readParams(store, out.allocation);
   readParams(store, out.commander);
   readParams(store, out.failure_detector);
+  readParams(store, out.failure_flight);
   readParams(store, out.navigator);
   readParams(store, out.tasks);
 }

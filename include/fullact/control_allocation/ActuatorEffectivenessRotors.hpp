@@ -35,8 +35,8 @@ class ActuatorEffectivenessRotors {
 
   // Rotor failures in flight (bit i: CA_ROTORi failed; see Effectiveness::setFailedRotors). The
   // effectiveness changes at once; the table is rebuilt by step(). Refused (a bit past the rotor
-  // count, or no geometry): nothing changes.
-  Result setFailedRotors(uint32_t mask);
+  // count, or no geometry): nothing changes. failed_min: see Effectiveness::setFailedRotors.
+  Result setFailedRotors(uint32_t mask, float failed_min = 1.f);
   uint32_t failedRotors() const { return effectiveness_.failedRotors(); }
 
   // The lateral limit's source: lat_max >= 0 a constant (FA_LAT_MAX), < 0 the table.

@@ -27,8 +27,10 @@ class Effectiveness {
   // Rotor failures (bit i: rotor i failed; bits past the rotor count are refused). A failed rotor's
   // column and command range become zero, so an allocation never uses it; the pseudo-inverse and
   // the rank are those of the remaining rotors. The units (F_max, L) stay the intact airframe's, so
-  // a setpoint means the same force before and after a failure. 0 restores every rotor.
-  Result setFailedRotors(uint32_t mask);
+  // a setpoint means the same force before and after a failure. 0 restores every rotor. While a
+  // rotor is out, the others' lower limit is min(their CA_ROTORn_MIN, failed_min) (FA_FAIL_MIN:
+  // zero torque may need a rotor stopped; reversible rotors keep -1).
+  Result setFailedRotors(uint32_t mask, float failed_min = 1.f);
   uint32_t failedRotors() const { return failed_; }
 
   bool valid() const { return count_ > 0; }
@@ -72,6 +74,7 @@ class Effectiveness {
   float arm_{1.f};
   int rank_{0};
   uint32_t failed_{0};
+  float failed_min_{1.f};
 };
 
 }  // namespace fullact

@@ -182,6 +182,7 @@ class FlightController {
   Result applyGeometry(bool in_one_go);
   // The detector's confirmed mask applied when it changed; true while a rotor is out.
   bool updateFailures(uint64_t time_us);
+  void flyFailure(const VehicleState& state);  // FA_FAIL_MODE 1 over the generators' setpoints
   void runPosition(float dt, const VehicleState& state);
   NavigatorInput navigatorInput(const VehicleState& state, float yaw) const;
   void publishStatus();
@@ -210,6 +211,7 @@ class FlightController {
   ControlAllocator allocator_{};
   Commander commander_{};
   FailureDetector failure_detector_{};
+  FailureFlight failure_flight_{};
   uint32_t detected_failures_{0};  // the detector's last output, applied
   Navigator navigator_{};
   FlightModeManager modes_{};

@@ -9,6 +9,7 @@
 #include "fullact/commander/Commander.hpp"
 #include "fullact/control_allocation/ControlAllocator.hpp"
 #include "fullact/failure_detector/FailureDetector.hpp"
+#include "fullact/failure_flight/FailureFlight.hpp"
 #include "fullact/flight_tasks/FlightModeManager.hpp"
 #include "fullact/navigator/Navigator.hpp"
 #include "fullact/parameters/Parameters.hpp"
@@ -40,6 +41,7 @@ struct FlightControllerConfig {
   ControlAllocatorParams allocation;
   CommanderParams commander;
   FailureDetectorParams failure_detector;
+  FailureFlightParams failure_flight;
   NavigatorParams navigator;
   FlightTasksParams tasks;
 

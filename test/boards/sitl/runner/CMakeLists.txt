@@ -14,3 +14,6 @@ fullact_add_test(test_sitl_envelope SOURCES test_envelope.cpp LIBS fullact_sitl_
 # Flights in the flight modes (mission, Position mode with sticks, offboard, failsafes).
 fullact_add_test(test_sitl_modes SOURCES test_modes.cpp LIBS fullact_sitl_runner
                  LABELS closed_loop)
+# Rotor failures on the paper hexarotor, detected and not (docs/control.md, "Rotor failures").
+fullact_add_test(test_sitl_rotor_failure SOURCES test_rotor_failure.cpp LIBS fullact_sitl_runner
+                 LABELS closed_loop)
