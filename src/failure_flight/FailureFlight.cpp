@@ -13,7 +13,8 @@ Result FailureFlight::setParams(const FailureFlightParams& params) {
 }
 
 uint32_t FailureFlight::rotorsToStop(const Effectiveness& eff_zero_min) const {
-  if (!params_.enabled || !eff_zero_min.valid() || eff_zero_min.failedRotors() == 0u) {
+  if (!params_.enabled || !eff_zero_min.valid() || eff_zero_min.failedRotors() == 0u ||
+      eff_zero_min.fullyActuated()) {
     return 0u;
   }
   Effectiveness::RotorVector u;
@@ -35,7 +36,7 @@ void FailureFlight::setEffectiveness(const Effectiveness& eff) {
   active_ = false;
   axis_ = Vec3(0.f, 0.f, -1.f);
   axis_thrust_ = 0.f;
-  if (!params_.enabled || !eff.valid() || eff.failedRotors() == 0u) {
+  if (!params_.enabled || !eff.valid() || eff.failedRotors() == 0u || eff.fullyActuated()) {
     return;
   }
   const Vec3 f = zeroTorqueThrust(eff);

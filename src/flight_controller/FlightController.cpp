@@ -62,6 +62,7 @@ Result FlightController::applyGeometry(bool in_one_go) {
   if (r) {
     attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
     attitude_generator_.checkHoverEnvelope(config_.position.hover_thrust);
+    syncFailureFlight();
     geometry_pending_ = false;
   }
   return r;
@@ -90,8 +91,7 @@ Result FlightController::applyParameters() {
     keepFirst(r, allocator_.setParams(c.allocation));
     keepFirst(r, commander_.setParams(c.commander));
     keepFirst(r, failure_detector_.setParams(c.failure_detector));
-    keepFirst(r, failure_flight_.setParams(c.failure_flight));
-    if (initialized_ && failedRotors() != 0u) keepFirst(r, setFailedRotors(failedRotors()));
+    keepFirst(r, setFailureFlightParams(c.failure_flight));
     keepFirst(r, navigator_.setParams(c.navigator));
     keepFirst(r, modes_.setParams(c.tasks));
     keepFirst(r, airframe_.setConstantLimit(fc.lat_max));  // >= 0 a constant, else the table

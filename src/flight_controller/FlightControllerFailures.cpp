@@ -16,11 +16,28 @@ Result FlightController::setFailedRotors(uint32_t mask) {
   if (r) {
     r = allocator_.setEffectiveness(airframe_.effectiveness());
     attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
-    failure_flight_.setEffectiveness(effectiveness());
-    // The failure flight needs roll and pitch kept first and yaw alone in its level, so that an
-    // unattainable yaw sign ends at the edge of the yaw range instead of scaling the torque down.
-    allocator_.setPriority(failure_flight_.active() ? AllocationPriority::RollPitchYawThrustLateral
-                                                    : config_.allocation.priority);
+    failed_request_ = mask;
+    syncFailureFlight();
+  }
+  return r;
+}
+
+void FlightController::syncFailureFlight() {
+  failure_flight_.setEffectiveness(effectiveness());
+  if (effectiveness().failedRotors() == 0u) failed_request_ = 0u;  // (a new geometry clears it)
+  // The failure flight needs roll and pitch kept first and yaw alone in its level, so that an
+  // unattainable yaw sign ends at the edge of the yaw range instead of scaling the torque down.
+  allocator_.setPriority(failure_flight_.active() ? AllocationPriority::RollPitchYawThrustLateral
+                                                  : config_.allocation.priority);
+}
+
+Result FlightController::setFailureFlightParams(const FailureFlightParams& params) {
+  const bool changed = params.enabled != failure_flight_.params().enabled;
+  Result r = failure_flight_.setParams(params);
+  if (r && changed && initialized_ && failed_request_ != 0u) {
+    r = setFailedRotors(failed_request_);  // (the stopped rotors follow the mode)
+  } else if (r) {
+    syncFailureFlight();
   }
   return r;
 }

@@ -138,3 +138,23 @@ TEST(RotorFailure, AReportedRotorLeavesTheAllocationAfterTheDetectionDelay) {
   }
   EXPECT_EQ(f.fc.failedRotors(), 1u << 5);
 }
+
+// The failure flight (FA_FAIL_MODE 1) on the paper hexarotor also stops the rotor opposite the
+// failed one (zero torque needs it at 0); switching the mode re-applies the failure at once, and
+// clearing the failure brings every rotor back. A fully actuated remainder (the octorotor above)
+// stops nothing and flies its strategy.
+TEST(RotorFailure, TheFailureFlightStopsTheOppositeRotorAndFollowsItsMode) {
+  Flight f("paper_hexa.params");
+  ASSERT_TRUE(f.fc.setFailedRotors(1u << 1).ok);
+  EXPECT_EQ(f.fc.failedRotors(), (1u << 1) | (1u << 4));
+  EXPECT_NEAR(f.fc.effectiveness().uMin()(0), 0.0225f, 1e-6f);  // the others keep their idle
+  ASSERT_TRUE(f.params.set(ParamId::FA_FAIL_MODE, 0.f).ok);
+  (void)f.step();
+  EXPECT_EQ(f.fc.failedRotors(), 1u << 1);
+  ASSERT_TRUE(f.params.set(ParamId::FA_FAIL_MODE, 1.f).ok);
+  (void)f.step();
+  EXPECT_EQ(f.fc.failedRotors(), (1u << 1) | (1u << 4));
+  ASSERT_TRUE(f.fc.setFailedRotors(0).ok);
+  EXPECT_EQ(f.fc.failedRotors(), 0u);
+  EXPECT_TRUE(f.fc.effectiveness().fullyActuated());
+}

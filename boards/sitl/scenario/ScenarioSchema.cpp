@@ -260,8 +260,9 @@ std::vector<ScenarioKey> buildTable() {
       key("failures[].detected", T::Bool, "", 0, 0, 0,
           "true: a dead rotor (`efficiency` 0) is reported to the controller's failure detector, "
           "which takes it out of the allocation after `FA_FD_DELAY` (a partial loss is never "
-          "reported, as an ESC cannot see it). Off by default: see docs/control.md, \"Rotor "
-          "failures\", for why the detected case does not hover yet"),
+          "reported, as an ESC cannot see it); with `FA_FAIL_MODE` 1 the controller then flies "
+          "the failure flight (docs/control.md, \"Rotor failures\"). Off by default, so the "
+          "paper's scenarios fly as they always did"),
 
       section("sensor_noise", T::Mapping, "no noise", "below",
               "Standard deviations of white noise added to the state the controller sees (the "

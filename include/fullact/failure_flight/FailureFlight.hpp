@@ -40,11 +40,12 @@ class FailureFlight {
   // and every minimum at 0 (Effectiveness::setFailedRotors(mask, 0)): those at 0 in the largest
   // zero-torque thrust. An ESC runs a rotor at idle or above, or not at all, so such a rotor is
   // taken out with the failed ones rather than left at a command it cannot follow. 0 when the mode
-  // is off or no rotor failed. One LP.
+  // is off, no rotor failed or the rest is still fully actuated (it flies its strategy). One LP.
   uint32_t rotorsToStop(const Effectiveness& eff_zero_min) const;
 
   // After each change of the failed-rotor mask (stopped rotors included): finds n_f (one LP).
-  // Active when a rotor is out, the mode is on and some zero-torque thrust exists.
+  // Active when a rotor is out, the mode is on, the rest is underactuated and some zero-torque
+  // thrust exists.
   void setEffectiveness(const Effectiveness& eff);
   bool active() const { return active_; }
   const Vec3& axis() const { return axis_; }         // n_f, unit, body FRD

@@ -148,6 +148,7 @@ class FlightController {
   // CA_ROTOR_COUNT, or not initialized): nothing changes. A geometry loaded later (CA_* on the
   // ground) clears it.
   Result setFailedRotors(uint32_t mask);
+  // The rotors out of the allocation: the failed ones and those the failure flight stops.
   uint32_t failedRotors() const { return airframe_.failedRotors(); }
   // The board's motor feedback (bit i: rotor i reported failed, e.g. from ESC telemetry): applied
   // through setFailedRotors once it has held for FA_FD_DELAY (FailureDetector). A board with its
@@ -183,6 +184,9 @@ class FlightController {
   // The detector's confirmed mask applied when it changed; true while a rotor is out.
   bool updateFailures(uint64_t time_us);
   void flyFailure(const VehicleState& state);  // FA_FAIL_MODE 1 over the generators' setpoints
+  // After the allocator's parameters: re-applies the failure (and the failure flight's priority).
+  Result setFailureFlightParams(const FailureFlightParams& params);
+  void syncFailureFlight();  // the failure flight and the allocation priority after a mask change
   void runPosition(float dt, const VehicleState& state);
   NavigatorInput navigatorInput(const VehicleState& state, float yaw) const;
   void publishStatus();
@@ -213,6 +217,7 @@ class FlightController {
   FailureDetector failure_detector_{};
   FailureFlight failure_flight_{};
   uint32_t detected_failures_{0};  // the detector's last output, applied
+  uint32_t failed_request_{0};     // the last mask given to setFailedRotors (stopped rotors aside)
   Navigator navigator_{};
   FlightModeManager modes_{};
   DerivativeEstimator acceleration_{};          // of the velocity, for the position D term
