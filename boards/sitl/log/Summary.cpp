@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "host_io.hpp"
 
@@ -130,6 +131,12 @@ double Summary::rmsPosErr() const {
 double Summary::saturationFraction() const {
   return flying_ > 0 ? static_cast<double>(saturated_) / static_cast<double>(flying_)
                      : LogSample::kNaN;
+}
+
+nlohmann::ordered_json Summary::toJson() const { return toJson(nlohmann::ordered_json::object()); }
+
+bool Summary::writeFile(const std::string& path, std::string& error) const {
+  return writeFile(path, error, nlohmann::ordered_json::object());
 }
 
 nlohmann::ordered_json Summary::toJson(const nlohmann::ordered_json& extra) const {

@@ -6,7 +6,7 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>  // the whole of json.hpp only where JSON is built or read
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,11 +48,11 @@ class Summary {
 
   // Keys in a fixed order; NaN values (nothing flown) appear as null. `extra` keys are appended
   // after the standard ones (e.g. scenario name, seed, strategy).
-  nlohmann::ordered_json toJson(
-      const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
-  [[nodiscard]] bool writeFile(
-      const std::string& path, std::string& error,
-      const nlohmann::ordered_json& extra = nlohmann::ordered_json::object()) const;
+  nlohmann::ordered_json toJson() const;
+  nlohmann::ordered_json toJson(const nlohmann::ordered_json& extra) const;
+  [[nodiscard]] bool writeFile(const std::string& path, std::string& error) const;
+  [[nodiscard]] bool writeFile(const std::string& path, std::string& error,
+                               const nlohmann::ordered_json& extra) const;
 
   // Accessors for tests and the runner's pass/fail checks.
   double maxTiltDeg() const { return max_tilt_deg_; }

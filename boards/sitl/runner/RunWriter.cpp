@@ -1,6 +1,7 @@
 #include "RunWriter.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "ParameterLayers.hpp"
 
