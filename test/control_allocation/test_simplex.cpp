@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "control_allocation/LexicographicSimplexImpl.hpp"
@@ -380,13 +381,40 @@ TEST(SimplexOracle, SolvesTheTwoLevelExample) {
   EXPECT_NEAR(loose[1], -9.0, 1e-12);
 }
 
-// The library's answer is lexicographically optimal, checked level by level against the oracle from
-// two sides. From above: level k is no worse than the lexicographic optimum s_k (level k minimized
-// with every earlier level held at its own optimum), so neither a poor level nor a level bought by
-// giving up an earlier one passes. From below, a consistency check of both solvers: level k is no
-// better than the least value g_k with the earlier levels held where the library left them (a set
-// its answer lies in). Between the two, float's round-off on an earlier level, which a later level
-// can amplify either way, is not counted against it. The answer lies in its box.
+// The library's answer x is lexicographically optimal, checked level by level against the oracle
+// from two sides. From above: level k is no worse than the lexicographic optimum s_k (level k
+// minimized with every earlier level held at its own optimum), so neither a poor level nor a level
+// bought by giving up an earlier one passes. From below, a consistency check of both solvers: level
+// k is no better than the least value g_k with the earlier levels held where the library left them
+// (a set its answer lies in). Between the two, float's round-off on an earlier level, which a later
+// level can amplify either way, is not counted against it. The answer lies in its box.
+template <class S>
+void expectOptimalOnEveryLevel(const Problem& P, const double* x, const std::string& what) {
+  for (int j = 0; j < P.n; ++j) {
+    ASSERT_GE(x[j], P.lo[j]) << what;
+    ASSERT_LE(x[j], P.hi[j]) << what;
+  }
+  double reached[kLevels];
+  for (int k = 0; k < P.levels; ++k) {
+    reached[k] = P.objective(k, x);
+  }
+  std::vector<double> optimum, given_reached;
+  try {
+    optimum = textbookLevels(P, [](int, double least) { return least; });
+    given_reached = textbookLevels(P, [&](int k, double) { return reached[k]; });
+  } catch (const std::exception& e) {
+    FAIL() << what << ": " << e.what();
+  }
+  for (int k = 0; k < P.levels; ++k) {
+    const size_t kk = static_cast<size_t>(k);
+    ASSERT_LE(reached[k], optimum[kk] + levelTolerance<S>(optimum[kk]))
+        << what << " level " << k << " of " << P.levels;
+    ASSERT_GE(reached[k], given_reached[kk] - levelTolerance<S>(given_reached[kk]))
+        << what << " level " << k << " of " << P.levels;
+  }
+}
+
+// Random problems, each solved cold (expectOptimalOnEveryLevel says what is checked).
 TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheOracle) {
   using S = TypeParam;
   std::mt19937 rng(sizeof(S) == 4 ? 11u : 12u);
@@ -394,28 +422,7 @@ TYPED_TEST(Simplex, RandomProblemsAreOptimalOnEveryLevelByTheOracle) {
     const Problem P = randomProblem<S>(rng);
     double x[kStructs];
     ASSERT_EQ(libraryAnswer<S>(P, P.levels, x), TestFixture::Lp::Status::Optimal) << trial;
-    for (int j = 0; j < P.n; ++j) {
-      ASSERT_GE(x[j], P.lo[j]) << trial;
-      ASSERT_LE(x[j], P.hi[j]) << trial;
-    }
-    double reached[kLevels];
-    for (int k = 0; k < P.levels; ++k) {
-      reached[k] = P.objective(k, x);
-    }
-    std::vector<double> optimum, given_reached;
-    try {
-      optimum = textbookLevels(P, [](int, double least) { return least; });
-      given_reached = textbookLevels(P, [&](int k, double) { return reached[k]; });
-    } catch (const std::exception& e) {
-      FAIL() << "trial " << trial << ": " << e.what();
-    }
-    for (int k = 0; k < P.levels; ++k) {
-      const size_t kk = static_cast<size_t>(k);
-      ASSERT_LE(reached[k], optimum[kk] + levelTolerance<S>(optimum[kk]))
-          << "trial " << trial << " level " << k << " of " << P.levels;
-      ASSERT_GE(reached[k], given_reached[kk] - levelTolerance<S>(given_reached[kk]))
-          << "trial " << trial << " level " << k << " of " << P.levels;
-    }
+    ASSERT_NO_FATAL_FAILURE(expectOptimalOnEveryLevel<S>(P, x, "trial " + std::to_string(trial)));
   }
 }
 
@@ -482,28 +489,8 @@ TYPED_TEST(Simplex, WarmStartsOnChangingProblemsAreOptimalOnEveryLevelByTheOracl
         warm_no_pivot += lp.iterations() == 0 ? 1 : 0;
         warm_pivots += lp.iterations() > 0 ? 1 : 0;
       }
-      for (int j = 0; j < P.n; ++j) {
-        ASSERT_GE(x[j], P.lo[j]) << trial;
-        ASSERT_LE(x[j], P.hi[j]) << trial;
-      }
-      double reached[kLevels];
-      for (int k = 0; k < P.levels; ++k) {
-        reached[k] = P.objective(k, x);
-      }
-      std::vector<double> optimum, given_reached;
-      try {
-        optimum = textbookLevels(P, [](int, double least) { return least; });
-        given_reached = textbookLevels(P, [&](int k, double) { return reached[k]; });
-      } catch (const std::exception& e) {
-        FAIL() << "trial " << trial << ": " << e.what();
-      }
-      for (int k = 0; k < P.levels; ++k) {
-        const size_t kk = static_cast<size_t>(k);
-        ASSERT_LE(reached[k], optimum[kk] + levelTolerance<S>(optimum[kk]))
-            << "trial " << trial << " step " << step << " level " << k << " of " << P.levels;
-        ASSERT_GE(reached[k], given_reached[kk] - levelTolerance<S>(given_reached[kk]))
-            << "trial " << trial << " step " << step << " level " << k << " of " << P.levels;
-      }
+      ASSERT_NO_FATAL_FAILURE(expectOptimalOnEveryLevel<S>(
+          P, x, "trial " + std::to_string(trial) + " step " + std::to_string(step)));
     }
   }
   // Both warm paths are exercised (of 6000 solves, about 4600 warm without a pivot and 400 warm
