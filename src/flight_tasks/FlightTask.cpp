@@ -3,7 +3,6 @@
 namespace fullact {
 
 namespace {
-bool positiveFinite(float v) { return v > 0.f && std::isfinite(v); }
 bool unitInterval(float v) { return v >= 0.f && v <= 1.f; }
 }  // namespace
 

@@ -15,8 +15,6 @@ constexpr float kCrossDeadband = 3e-4f;  // [m], [m/s], [m/s^2]: below the 1 mm 
 constexpr float kCrossShare = 0.25f;
 constexpr float kSlack = 1.0001f;
 
-bool positiveFinite(float v) { return v > 0.f && std::isfinite(v); }
-
 // The largest k in [0, 1] that keeps `along + k cross` inside the jerk cylinder of half-height and
 // radius `limit` (the line's change is within it on its own).
 float crossShare(const Vec3& along, const Vec3& cross, float limit) {

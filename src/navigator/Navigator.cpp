@@ -3,7 +3,6 @@
 namespace fullact {
 
 namespace {
-bool positiveFinite(float v) { return v > 0.f && std::isfinite(v); }
 bool nonNegativeFinite(float v) { return v >= 0.f && std::isfinite(v); }
 const Vec3 kNaN3(kNaN, kNaN, kNaN);
 }  // namespace

@@ -28,6 +28,8 @@ constexpr float rad2deg(float rad) { return rad * (180.f / kPi); }
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 inline bool isFinite(float v) { return std::isfinite(v); }
+// What a parameter that must be a positive amount is checked with (NaN and infinity refused).
+inline bool positiveFinite(float v) { return v > 0.f && std::isfinite(v); }
 
 // std::fmax and std::fmin, inline: the same answers (a NaN argument gives the other one), without
 // the library call that newlib makes of them on the Cortex-M4F (about 30 instructions, most of them
