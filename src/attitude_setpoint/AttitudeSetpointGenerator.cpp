@@ -170,7 +170,7 @@ Quat AttitudeSetpointGenerator::target(const AttitudeSetpointParams& p, const Pr
       if (limit != nullptr && !limit->isTable()) {
         l_max = limit->constant();
       } else if (limit != nullptr) {
-        const float dir_body = std::atan2(thr.y(), thr.x()) - in.yaw;
+        const float dir_body = atan2Poly(thr.y(), thr.x()) - in.yaw;
         const float l0 = fminOf(limit->maxLateral(dir_body, f_norm), f_norm);
         l_max = limit->maxLateral(dir_body, std::sqrt(f_norm * f_norm - l0 * l0));
       }
@@ -281,6 +281,17 @@ constexpr float kCarriedAccel = 0.3f;  // [m/s^2]
 
 }  // namespace
 
+bool AttitudeSetpointGenerator::clearlyHolds(const Vec3& hold_body) const {
+  // Below kGuardEngage of the smallest limit over all directions is below it in the holding
+  // thrust's own direction (the table's interpolation never goes under its per-level minimum);
+  // the 0.999 covers the rounding of both look-ups.
+  if (limit_ == nullptr || !(hold_body.z() <= 0.f)) {
+    return false;
+  }
+  const float l = 0.999f * kGuardEngage * limit_->minOverDirections(-hold_body.z());
+  return hold_body.x() * hold_body.x() + hold_body.y() * hold_body.y() < l * l;
+}
+
 Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInput& in,
                                       float* deviation) {
   // docs/strategies.md, "Feasibility guard". Engaged when the prescribed attitude can no longer
@@ -292,6 +303,19 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
   // passes of mu) is made only when the decision needs it.
   const Vec3& f_ned = in.thrust_ned;
   const Quat q_bi = q_p.conjugate();
+  const Vec2 demand_xy(f_ned.x(), f_ned.y());
+  const float d_n = demand_xy.norm();
+  // Accelerating against the demand: carried off, if the demand is also beyond the limit.
+  const bool against = d_n > 1e-6f && in.acceleration_ned.allFinite() &&
+                       in.acceleration_ned.head<2>().dot(demand_xy) < -kCarriedAccel * d_n;
+  if (!guard_engaged_ && !(guard_angle_ > 0.f) && !against &&
+      clearlyHolds(q_bi * (in.thrust_hold_ned.allFinite() ? in.thrust_hold_ned : f_ned))) {
+    // Idle, and it stays so: the usual update, decided without locating a direction. (The turn
+    // axis is read only while the angle is above zero, which takes the path below.)
+    guard_angle_ = 0.f;
+    *deviation = 0.f;
+    return q_p;
+  }
   const Vec3 fb = q_bi * f_ned;  // F_des in the prescribed body
   LateralThrustLimit::Direction dir;
   bool located = false;
@@ -324,11 +348,7 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
     use = lateralUse(fb, fb_limit);
   }
   auto beyond = [&]() { return lateralUse(fb, fb_limit) > 1.f + 1e-5f; };
-  const Vec2 demand_xy(f_ned.x(), f_ned.y());
-  const float d_n = demand_xy.norm();
-  const bool carried = d_n > 1e-6f && in.acceleration_ned.allFinite() &&
-                       in.acceleration_ned.head<2>().dot(demand_xy) / d_n < -kCarriedAccel &&
-                       beyond();
+  const bool carried = against && beyond();
   guard_engaged_ =
       use > kGuardEngage || carried || (guard_engaged_ && (use > kGuardRelease || beyond()));
   const float f = f_ned.norm();
@@ -348,7 +368,7 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
       // theta - mu from the sines and cosines of both (the angle-difference identities): one
       // atan2 instead of atan2(c_n, d) - asin(sin_mu).
       const float cos_mu = std::sqrt(1.f - sin_mu * sin_mu);
-      want = fmaxOf(std::atan2(c_n * cos_mu - d * sin_mu, d * cos_mu + c_n * sin_mu), 0.f);
+      want = fmaxOf(atan2Poly(c_n * cos_mu - d * sin_mu, d * cos_mu + c_n * sin_mu), 0.f);
     }
   }
   if (c_n > 1e-6f * f) {
@@ -363,15 +383,15 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
   }
   // Never past the thrust direction itself (it may have come closer since the last update): the
   // angle compared through its cosine (both within [0, pi]), theta computed only when it is the
-  // smaller one.
-  float half_sin = std::sin(0.5f * guard_angle_);
-  float half_cos = std::cos(0.5f * guard_angle_);
+  // smaller one. A zero demand has no direction to stop at: the angle only decays.
+  float half_sin = 0.f;
+  float half_cos = 1.f;
+  sinCosSmall(0.5f * guard_angle_, &half_sin, &half_cos);
   float angle = guard_angle_;
-  if (!(f > 1e-6f) || 1.f - 2.f * half_sin * half_sin < d / f) {
-    angle = std::atan2(c_n, d);
+  if (f > 1e-6f && 1.f - 2.f * half_sin * half_sin < d / f) {
+    angle = atan2Poly(c_n, d);
     if (angle < guard_angle_) {
-      half_sin = std::sin(0.5f * angle);
-      half_cos = std::cos(0.5f * angle);
+      sinCosSmall(0.5f * angle, &half_sin, &half_cos);
     } else {
       angle = guard_angle_;
     }
@@ -410,9 +430,15 @@ float AttitudeSetpointGenerator::horizontalCapacity(const AttitudeSetpointInput&
   if (!fully_actuated_ || s == AttitudeStrategy::FullTilt || !(h > 1e-6f) || !f_ned.allFinite()) {
     return kInf;
   }
-  const Quat q = (s == AttitudeStrategy::MinimumTilt || s == AttitudeStrategy::ZeroTilt)
-                     ? quatFromYaw(in.yaw)
-                     : target(params_, pre_, in, limit_);
+  if (s == AttitudeStrategy::MinimumTilt || s == AttitudeStrategy::ZeroTilt) {
+    // Level: F(k) = (k d, F_z) in the body is the demand's horizontal direction turned by -psi,
+    // with the limit along it as the largest k.
+    return limit_ == nullptr
+               ? 0.f
+               : fmaxOf(limit_->maxLateral(atan2Poly(f_xy.y(), f_xy.x()) - in.yaw, -f_ned.z()),
+                        0.f);
+  }
+  const Quat q = target(params_, pre_, in, limit_);
   // F(k) = (k d, F_z) with d the demand's horizontal direction, in the body: a + k b.
   const Vec3 a = q.conjugate() * Vec3(0.f, 0.f, f_ned.z());
   const Vec3 b = q.conjugate() * Vec3(f_xy.x() / h, f_xy.y() / h, 0.f);

@@ -1,5 +1,7 @@
 #include "fullact/flight_controller/FlightController.hpp"
 
+#include "StrategyCapacity.hpp"
+
 namespace fullact {
 
 namespace {
@@ -174,15 +176,12 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   const TrajectorySetpoint sp = modes_.update(
       dt, commander_.navState(), targets, FlightTaskState{state.position, state.velocity, s.yaw});
   position_control_.setInputSetpoint(sp);
-  AttitudeSetpointInput last;  // the last demand, for what the strategy can push without tilting
-  last.thrust_ned = thrust_ned_;
-  last.yaw = yaw_sp_;
-  last.q_pose = pose_sp_;
-  position_control_.setHorizontalCapacity(attitude_generator_.horizontalCapacity(last));
-  failsafe_active_ = !position_control_.update(dt);
+  // What the strategy can push without tilting for the last demand, if the bounded push asks.
+  const StrategyCapacity capacity(attitude_generator_, thrust_ned_, yaw_sp_, pose_sp_);
+  failsafe_active_ = !position_control_.update(dt, &capacity);
   if (failsafe_active_) {
     position_control_.setInputSetpoint(failsafeSetpoint(state.velocity, sp.yaw));
-    (void)position_control_.update(dt);  // refused too: the previous thrust setpoint is kept
+    (void)position_control_.update(dt, &capacity);  // refused too: the last thrust is kept
   }
   thrust_ned_ = position_control_.thrustSetpoint();
   yaw_sp_ = position_control_.yawSetpoint();

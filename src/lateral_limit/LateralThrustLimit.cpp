@@ -118,8 +118,9 @@ LateralThrustLimit::Direction LateralThrustLimit::locateAngle(float direction) c
     return out;  // Invalid: 0
   }
   const float step = 2.f * kPi / static_cast<float>(kDirections);
-  // atan2 results need only one wrap; fmod is for arbitrary angles.
-  float d = (direction >= -kPi && direction <= kPi) ? direction : std::fmod(direction, 2.f * kPi);
+  // An atan2 result, or one minus a heading, needs only one wrap; fmod is for arbitrary angles.
+  float d = (direction >= -2.f * kPi && direction <= 2.f * kPi) ? direction
+                                                                : std::fmod(direction, 2.f * kPi);
   if (d < 0.f) {
     d += 2.f * kPi;
   }
@@ -160,31 +161,6 @@ float LateralThrustLimit::maxLateral(float direction, float normal) const {
   return maxLateral(locateAngle(direction), normal);
 }
 
-namespace {
-
-// atan2 to about 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1] plus octant symmetry): plenty for
-// locating a direction on a 5 deg grid, at a fraction of the library call's cost in the thrust
-// generator's inner loop, which looks the table up several times per update.
-float gridAtan2(float y, float x) {
-  const float ax = std::fabs(x);
-  const float ay = std::fabs(y);
-  const float hi = ax > ay ? ax : ay;
-  const float lo = ax > ay ? ay : ax;
-  const float a = lo / hi;
-  const float s = a * a;
-  float r =
-      a * (0.9998660f + s * (-0.3302995f + s * (0.1801410f + s * (-0.0851330f + s * 0.0208351f))));
-  if (ay > ax) {
-    r = 0.5f * kPi - r;
-  }
-  if (x < 0.f) {
-    r = kPi - r;
-  }
-  return y < 0.f ? -r : r;
-}
-
-}  // namespace
-
 LateralThrustLimit::Direction LateralThrustLimit::locate(const Vec2& lateral) const {
   if (!is_table_) {
     Direction any;  // (a constant limit has no direction)
@@ -196,7 +172,7 @@ LateralThrustLimit::Direction LateralThrustLimit::locate(const Vec2& lateral) co
     d.kind = lateral.allFinite() ? Direction::Kind::MinOverDirections : Direction::Kind::Invalid;
     return d;
   }
-  return locateAngle(gridAtan2(lateral.y(), lateral.x()));
+  return locateAngle(atan2Poly(lateral.y(), lateral.x()));
 }
 
 float LateralThrustLimit::maxLateral(const Vec2& lateral, float normal) const {

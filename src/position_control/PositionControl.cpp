@@ -192,14 +192,14 @@ bool PositionControl::inputValid() const {
   return valid;
 }
 
-bool PositionControl::update(float dt) {
+bool PositionControl::update(float dt, const CapacitySource* capacity) {
   if (!(dt > 0.f) || !std::isfinite(dt) || !inputValid()) {
     return false;
   }
   const Vec3 thr_prev = thr_sp_;
   const Vec3 int_prev = vel_int_;
   positionControl();
-  velocityControl(dt);
+  velocityControl(dt, capacity);
   yawspeed_sp_ = std::isfinite(yawspeed_sp_) ? yawspeed_sp_ : 0.f;
   yaw_sp_ = std::isfinite(yaw_sp_) ? yaw_sp_ : states_.yaw;
   if (!acc_sp_.allFinite() || !thr_sp_.allFinite() || !vel_int_.allFinite()) {
@@ -224,7 +224,7 @@ void PositionControl::positionControl() {
   vel_sp_.z() = clampf(vel_sp_.z(), -params_.vel_max_up, params_.vel_max_down);  // NaN stays NaN
 }
 
-void PositionControl::velocityControl(float dt) {
+void PositionControl::velocityControl(float dt, const CapacitySource* capacity) {
   Vec3 vel_error = vel_sp_ - states_.velocity;
   const Vec3 acc_sp_velocity = vel_error.cwiseProduct(params_.vel_p) + vel_int_ -
                                states_.acceleration.cwiseProduct(params_.vel_d);
@@ -261,7 +261,9 @@ void PositionControl::velocityControl(float dt) {
   push.acceleration = states_.acceleration.head<2>();
   push.acceleration_sp = acc_sp_.head<2>();
   push.demand = fminOf(thr_xy_norm, thr_xy_max);
-  push.capacity = capacity_;
+  push.capacity = capacity != nullptr && PushLimit::needsCapacity(dt, push)
+                      ? capacity->horizontalCapacity()
+                      : capacity_;
   const float push_max = push_.update(dt, push);
   thr_xy_max = fminOf(thr_xy_max, push_max);
   if (thr_xy_norm > thr_xy_max) {

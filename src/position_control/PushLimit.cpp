@@ -8,14 +8,18 @@ void PushLimit::reset() {
   blocked_ = false;
 }
 
+bool PushLimit::needsCapacity(float dt, const Input& in) {
+  return in.velocity_sp.allFinite() &&
+         in.velocity_sp.squaredNorm() > kCommandedSpeed * kCommandedSpeed &&
+         in.velocity.allFinite() && in.position.allFinite() && dt > 0.f;
+}
+
 float PushLimit::update(float dt, const Input& in) {
-  const float commanded = in.velocity_sp.allFinite() ? in.velocity_sp.norm() : 0.f;
-  if (!(commanded > kCommandedSpeed) || !std::isfinite(in.capacity) || !in.velocity.allFinite() ||
-      !in.position.allFinite() || !(dt > 0.f)) {
+  if (!needsCapacity(dt, in) || !std::isfinite(in.capacity)) {
     reset();  // not asked to move, or a strategy without a bound: nothing to hold back
     return limit_;
   }
-  const Vec2 direction = in.velocity_sp / commanded;
+  const Vec2 direction = in.velocity_sp.normalized();
   if (active()) {
     if (in.velocity.dot(direction) > kStillSpeed) {
       limit_ = kFree;  // moving on along the command (moving back off the obstacle is not that)

@@ -71,7 +71,8 @@ struct RefGuard {
       *deviation = 0.f;
       return q_p;
     }
-    const float a = std::fmin(angle, std::atan2(c_n, t_p.dot(f_ned)));
+    // (A zero demand has no direction to cap at; atan2(0, -0) would be pi, atan2(0, +0) zero.)
+    const float a = f > 1e-6f ? std::fmin(angle, std::atan2(c_n, t_p.dot(f_ned))) : angle;
     *deviation = a;
     return (Quat(Eigen::AngleAxisf(a, axis)) * q_p).normalized();
   }

@@ -26,6 +26,7 @@ struct Inputs {
   std::array<Vec3, kInputs> thrust;
   std::array<float, kInputs> yaw;
   std::array<Quat, kInputs> q;
+  std::array<Vec3, kInputs> hold;  // the holding thrust (NaN: not given)
 };
 
 const Inputs& inputs() {
@@ -37,6 +38,26 @@ const Inputs& inputs() {
       v.thrust[i] = Vec3(0.4f * u(g), 0.4f * u(g), -0.5f - 0.3f * u(g));
       v.yaw[i] = 3.f * u(g);
       v.q[i] = quatFromEuler(0.2f * u(g), 0.2f * u(g), v.yaw[i]);
+      v.hold[i] = Vec3(kNaN, kNaN, kNaN);
+    }
+    return v;
+  }();
+  return in;
+}
+
+// Demands a flight mostly makes: within the lateral authority (up to 0.05 sideways, about 3 deg of
+// equivalent tilt), around the paper hexarotor's hover thrust, which also holds the vehicle. The
+// guard watches these but does not act.
+const Inputs& inputsWithinAuthority() {
+  static const Inputs in = [] {
+    Inputs v;
+    std::mt19937 g(8u);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    for (int i = 0; i < kInputs; ++i) {
+      v.thrust[i] = Vec3(0.05f * u(g), 0.05f * u(g), -0.53f - 0.1f * u(g));
+      v.yaw[i] = 3.f * u(g);
+      v.q[i] = quatFromEuler(0.05f * u(g), 0.05f * u(g), v.yaw[i]);
+      v.hold[i] = Vec3(0.01f * u(g), 0.01f * u(g), -0.53f);
     }
     return v;
   }();
@@ -137,12 +158,14 @@ void BM_AttitudeSetpoint(benchmark::State& state) {
     return;
   }
   att.setLateralLimit(&limit);
-  const Inputs& in = inputs();
+  const bool within = state.range(2) != 0;
+  const Inputs& in = within ? inputsWithinAuthority() : inputs();
   AttitudeSetpointInput a_in;
   a_in.dt = 0.004f;
   int i = 0;
   for (auto _ : state) {
     a_in.thrust_ned = in.thrust[i];
+    a_in.thrust_hold_ned = in.hold[i];
     a_in.yaw = in.yaw[i];
     a_in.q_current = in.q[i];
     a_in.q_pose = in.q[i];
@@ -150,13 +173,18 @@ void BM_AttitudeSetpoint(benchmark::State& state) {
     benchmark::DoNotOptimize(a);
     i = (i + 1) & (kInputs - 1);
   }
-  state.SetLabel(std::string(toString(att_mode)) + " table" + (ap.guard ? "" : " FA_GUARD=0"));
+  state.SetLabel(std::string(toString(att_mode)) + " table" +
+                 (within ? " within authority" : " leaning 0.4") + (ap.guard ? "" : " FA_GUARD=0"));
 }
 
+// Both input sets: leaning up to 0.4 (the guard engaged on most updates) and within the authority
+// (the guard idle, as in most of a flight).
 void GuardArgs(benchmark::internal::Benchmark* b) {
-  for (int a = static_cast<int>(AttitudeStrategy::ZeroTilt); a < kAttitudeStrategyCount; ++a) {
-    b->Args({a, 1});
-    b->Args({a, 0});
+  for (int within = 0; within < 2; ++within) {
+    for (int a = static_cast<int>(AttitudeStrategy::ZeroTilt); a < kAttitudeStrategyCount; ++a) {
+      b->Args({a, 1, within});
+      b->Args({a, 0, within});
+    }
   }
 }
 

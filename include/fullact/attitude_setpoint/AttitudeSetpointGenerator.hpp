@@ -152,6 +152,8 @@ class AttitudeSetpointGenerator {
 
   // The guard's rotation of the prescribed attitude: angle (rate-limited) and NED axis.
   Quat guard(const Quat& q_prescribed, const AttitudeSetpointInput& in, float* deviation);
+  // Whether holding (thrust in the prescribed body) is certainly below the engage threshold.
+  bool clearlyHolds(const Vec3& hold_body) const;
   float guard_angle_{0.f};
   Vec3 guard_axis_{1.f, 0.f, 0.f};
   bool guard_engaged_{false};

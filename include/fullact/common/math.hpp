@@ -42,6 +42,49 @@ inline bool isFinite(const Eigen::MatrixBase<Derived>& m) {
 }
 inline bool isFinite(const Quat& q) { return q.coeffs().allFinite(); }
 
+// atan2 from a polynomial on [0, 1] (odd, degree 11, least-squares fitted against the largest
+// error) and the octant symmetries: within 2e-6 rad, a fraction of the library call's cost in the
+// loops that need several per update (the lateral table's look-up, the feasibility guard).
+// atan2(0, 0) is 0; a NaN argument gives NaN.
+inline float atan2Poly(float y, float x) {
+  const float ax = std::fabs(x);
+  const float ay = std::fabs(y);
+  const float hi = ax > ay ? ax : ay;
+  const float lo = ax > ay ? ay : ax;
+  if (!(hi > 0.f)) {
+    return hi == 0.f ? 0.f : kNaN;
+  }
+  const float a = lo / hi;
+  const float s = a * a;
+  float r =
+      a *
+      (0.999977219f +
+       s * (-0.332622828f +
+            s * (0.193540374f + s * (-0.116426474f + s * (0.0526473421f + s * -0.0117191318f)))));
+  if (ay > ax) {
+    r = 0.5f * kPi - r;
+  }
+  if (x < 0.f) {
+    r = kPi - r;
+  }
+  return y < 0.f ? -r : r;
+}
+
+// Sine and cosine of an angle within [-pi/2, pi/2] from their Taylor series (to the 11th and 12th
+// power): within 2.1e-7 there, without the library's range reduction. Half angles of rotations
+// within [0, pi] are the use.
+inline void sinCosSmall(float a, float* s, float* c) {
+  const float x2 = a * a;
+  *s = a * (1.f +
+            x2 * (-1.f / 6.f +
+                  x2 * (1.f / 120.f +
+                        x2 * (-1.f / 5040.f + x2 * (1.f / 362880.f + x2 * (-1.f / 39916800.f))))));
+  *c = 1.f + x2 * (-0.5f + x2 * (1.f / 24.f +
+                                 x2 * (-1.f / 720.f +
+                                       x2 * (1.f / 40320.f +
+                                             x2 * (-1.f / 3628800.f + x2 * (1.f / 479001600.f))))));
+}
+
 // Angle wrapped into [-pi, pi).
 inline float wrapPi(float a) {
   if (!std::isfinite(a)) {

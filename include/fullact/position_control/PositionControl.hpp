@@ -76,13 +76,23 @@ class PositionControl {
   // What the attitude strategy delivers horizontally without tilting further, along the current
   // demand (normalized; infinity: no bound), for the bounded push (PushLimit).
   void setHorizontalCapacity(float capacity) { capacity_ = capacity; }
+  // The same, asked of a source during update() only when the bounded push needs it (a horizontal
+  // speed is commanded): the strategy's capacity costs table look-ups.
+  class CapacitySource {
+   public:
+    virtual float horizontalCapacity() const = 0;
+
+   protected:
+    ~CapacitySource() = default;
+  };
   bool pushLimited() const { return push_.active(); }
   void setInputSetpoint(const TrajectorySetpoint& setpoint);
 
   // Runs the cascade for a time step dt [s] (> 0). Returns false when the setpoint combination is
   // invalid or a needed state is not finite (see inputValid()); the thrust setpoint and the
-  // integrator then keep their previous values.
-  bool update(float dt);
+  // integrator then keep their previous values. `capacity`, if given, replaces the value of
+  // setHorizontalCapacity() for this call.
+  bool update(float dt, const CapacitySource* capacity = nullptr);
 
   // PX4's rule: each axis needs a position, velocity or acceleration setpoint; x and y come in
   // pairs; a controlled position needs a finite position estimate, and a controlled position or
@@ -115,7 +125,7 @@ class PositionControl {
 
  private:
   void positionControl();
-  void velocityControl(float dt);
+  void velocityControl(float dt, const CapacitySource* capacity);
   void accelerationControl();
 
   PositionControlParams params_{};

@@ -27,6 +27,10 @@ class PushLimit {
   // One step of dt [s]; returns the horizontal thrust limit now in force (infinity when free).
   float update(float dt, const Input& in);
 
+  // Whether update() reads in.capacity: only while a horizontal speed is commanded (it resets
+  // otherwise, whatever the capacity), so a caller can leave out an expensive one.
+  static bool needsCapacity(float dt, const Input& in);
+
   bool active() const { return limit_ < kFree; }
   float limit() const { return limit_; }
   void reset();
