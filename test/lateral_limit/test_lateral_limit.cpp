@@ -1,6 +1,8 @@
 // LateralThrustLimit: constant mode, table interpolation, periodicity, clamping, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "fullact/lateral_limit/LateralThrustLimit.hpp"
@@ -170,4 +172,49 @@ TEST(LateralThrustLimit, LocatedDirectionGivesTheSameLimit) {
   }
   ASSERT_TRUE(l.setConstant(0.2f).ok);
   EXPECT_EQ(l.maxLateral(l.locate(Vec2(0.3f, 0.1f)), 0.4f), 0.2f);
+}
+
+// The polynomial atan2 and small-angle sincos (common/math.hpp) the table's look-up and the guard
+// use: within their stated accuracy against the double-precision library over every octant, and
+// exact where it matters (axes, zero, NaN).
+TEST(FastTrigonometry, Atan2PolyWithin2e6EverywhereAndExactOnTheAxes) {
+  std::mt19937 g(3u);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  std::uniform_real_distribution<float> e(-20.f, 20.f);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const float scale = std::pow(2.f, e(g));  // tiny to huge magnitudes
+    const float y = scale * u(g);
+    const float x = scale * u(g);
+    const double err = std::fabs(static_cast<double>(atan2Poly(y, x)) -
+                                 std::atan2(static_cast<double>(y), static_cast<double>(x)));
+    worst = std::max(worst, err);
+  }
+  EXPECT_LT(worst, 2e-6);
+  EXPECT_EQ(atan2Poly(0.f, 1.f), 0.f);
+  EXPECT_FLOAT_EQ(atan2Poly(1.f, 0.f), kPi / 2.f);
+  EXPECT_FLOAT_EQ(atan2Poly(-1.f, 0.f), -kPi / 2.f);
+  EXPECT_FLOAT_EQ(atan2Poly(0.f, -1.f), kPi);
+  EXPECT_NEAR(atan2Poly(1.f, 1.f), kPi / 4.f, 2e-6f);  // (the fit's end point)
+  EXPECT_EQ(atan2Poly(0.f, 0.f), 0.f);
+  EXPECT_TRUE(std::isnan(atan2Poly(kNaN, 1.f)));
+  EXPECT_TRUE(std::isnan(atan2Poly(1.f, kNaN)));
+}
+
+TEST(FastTrigonometry, SinCosSmallWithin3e7OnAQuarterTurn) {
+  double worst = 0.0;
+  for (int i = -100000; i <= 100000; ++i) {
+    const float a = 0.5f * kPi * static_cast<float>(i) / 100000.f;
+    float s = 0.f;
+    float c = 0.f;
+    sinCosSmall(a, &s, &c);
+    worst = std::max({worst, std::fabs(s - std::sin(static_cast<double>(a))),
+                      std::fabs(c - std::cos(static_cast<double>(a)))});
+  }
+  EXPECT_LT(worst, 3e-7);
+  float s = 1.f;
+  float c = 0.f;
+  sinCosSmall(0.f, &s, &c);
+  EXPECT_EQ(s, 0.f);
+  EXPECT_EQ(c, 1.f);
 }

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include <cmath>
 #include <random>
 
 #include "fullact/position_control/PositionControl.hpp"
@@ -491,4 +492,53 @@ TEST_F(PositionControlTest, ClosedLoopPointMassConverges) {
   }
   EXPECT_LT((s.position - sp.position).norm(), 0.02f);
   EXPECT_LT(s.velocity.norm(), 0.02f);
+}
+
+// The bounded push asks a capacity source only while a horizontal speed is commanded, and flies
+// exactly as with the capacity set before every update: a vehicle that hovers, then is commanded
+// toward a wall it cannot pass (held still, then freed), with a capacity that changes every step.
+TEST(PositionControlCapacity, SourceAskedOnlyWhenThePushNeedsIt) {
+  struct Counting final : PositionControl::CapacitySource {
+    float value{0.f};
+    mutable int asked{0};
+    float horizontalCapacity() const override {
+      ++asked;
+      return value;
+    }
+  };
+  PositionControl set_before;
+  PositionControl asking;
+  Counting source;
+  std::mt19937 g(5u);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  int asked_while_hovering = 0;
+  int pushes = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const bool commanded = k >= 500 && k < 2500;
+    PositionControlStates s;
+    s.position = Vec3(0.01f * u(g), 0.01f * u(g), -2.f);
+    s.velocity = Vec3(0.05f * u(g), 0.05f * u(g), 0.f);  // still: against the wall when commanded
+    s.acceleration = Vec3(0.1f * u(g), 0.1f * u(g), 0.f);
+    TrajectorySetpoint sp;
+    sp.position = Vec3(kNaN, kNaN, -2.f);
+    sp.velocity = commanded ? Vec3(1.5f, 0.5f * u(g), kNaN) : Vec3(0.f, 0.f, kNaN);
+    source.value = 0.05f + 0.03f * std::sin(0.01f * static_cast<float>(k));
+    for (PositionControl* p : {&set_before, &asking}) {
+      p->setState(s);
+      p->setInputSetpoint(sp);
+    }
+    set_before.setHorizontalCapacity(source.value);
+    const int before = source.asked;
+    ASSERT_TRUE(set_before.update(kDt));
+    ASSERT_TRUE(asking.update(kDt, &source));
+    if (!commanded) {
+      asked_while_hovering += source.asked - before;
+    }
+    ASSERT_EQ(set_before.thrustSetpoint(), asking.thrustSetpoint()) << k;
+    ASSERT_EQ(set_before.pushLimited(), asking.pushLimited()) << k;
+    pushes += asking.pushLimited() ? 1 : 0;
+  }
+  EXPECT_EQ(asked_while_hovering, 0);
+  EXPECT_GT(source.asked, 1900);  // every commanded step
+  EXPECT_GT(pushes, 1000);        // held against the wall for most of the commanded time
 }
