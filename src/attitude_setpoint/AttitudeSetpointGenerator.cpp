@@ -338,6 +338,13 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
     }
     return l_fb;
   };
+  float fb_use = -1.f;  // the use of the limit by F_des, once computed
+  auto use_fb = [&]() {
+    if (fb_use < 0.f) {
+      fb_use = lateralUse(fb, fb_limit);
+    }
+    return fb_use;
+  };
   float use = 0.f;
   if (in.thrust_hold_ned.allFinite()) {
     const Vec3 hb = q_bi * in.thrust_hold_ned;
@@ -345,9 +352,9 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
       return limit_ == nullptr ? 0.f : limit_->maxLateral(Vec2(hb.x(), hb.y()), -hb.z());
     });
   } else {
-    use = lateralUse(fb, fb_limit);
+    use = use_fb();
   }
-  auto beyond = [&]() { return lateralUse(fb, fb_limit) > 1.f + 1e-5f; };
+  auto beyond = [&]() { return use_fb() > 1.f + 1e-5f; };
   const bool carried = against && beyond();
   guard_engaged_ =
       use > kGuardEngage || carried || (guard_engaged_ && (use > kGuardRelease || beyond()));
@@ -372,7 +379,7 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
     }
   }
   if (c_n > 1e-6f * f) {
-    guard_axis_ = c / c_n;  // (kept when F_des is along t_p: the deviation then only decays)
+    guard_axis_ = c * (1.f / c_n);  // (kept when F_des is along t_p: the deviation only decays)
   }
   const float step = params_.switch_rate * in.dt;
   guard_angle_ = clampf(want, guard_angle_ - step, guard_angle_ + step);
@@ -388,7 +395,7 @@ Quat AttitudeSetpointGenerator::guard(const Quat& q_p, const AttitudeSetpointInp
   float half_cos = 1.f;
   sinCosSmall(0.5f * guard_angle_, &half_sin, &half_cos);
   float angle = guard_angle_;
-  if (f > 1e-6f && 1.f - 2.f * half_sin * half_sin < d / f) {
+  if (f > 1e-6f && (1.f - 2.f * half_sin * half_sin) * f < d) {
     angle = atan2Poly(c_n, d);
     if (angle < guard_angle_) {
       sinCosSmall(0.5f * angle, &half_sin, &half_cos);

@@ -178,9 +178,12 @@ void BM_AttitudeSetpoint(benchmark::State& state) {
 }
 
 // Both input sets: leaning up to 0.4 (the guard engaged on most updates) and within the authority
-// (the guard idle, as in most of a flight).
+// (the guard idle, as in most of a flight). Minimum-tilt, which the guard does not apply to, is
+// the reference for an engaged update: its attitude is the least tilt that makes a demand feasible,
+// the computation an engaged guard makes too.
 void GuardArgs(benchmark::internal::Benchmark* b) {
   for (int within = 0; within < 2; ++within) {
+    b->Args({static_cast<int>(AttitudeStrategy::MinimumTilt), 0, within});
     for (int a = static_cast<int>(AttitudeStrategy::ZeroTilt); a < kAttitudeStrategyCount; ++a) {
       b->Args({a, 1, within});
       b->Args({a, 0, within});
