@@ -445,7 +445,11 @@ float AttitudeSetpointGenerator::horizontalCapacity(const AttitudeSetpointInput&
                : fmaxOf(limit_->maxLateral(atan2Poly(f_xy.y(), f_xy.x()) - in.yaw, -f_ned.z()),
                         0.f);
   }
-  const Quat q = target(params_, pre_, in, limit_);
+  // The fixed strategies' attitude depends on the heading alone: the last update's, if it was
+  // exactly the prescribed one at this heading (no guard turn, no transition).
+  const bool last_is_target = s != AttitudeStrategy::FullPose && have_last_ && !transition_ &&
+                              !(guard_angle_ > 0.f) && last_strategy_ == s && last_yaw_ == in.yaw;
+  const Quat q = last_is_target ? last_q_ : target(params_, pre_, in, limit_);
   // F(k) = (k d, F_z) with d the demand's horizontal direction, in the body: a + k b.
   const Vec3 a = q.conjugate() * Vec3(0.f, 0.f, f_ned.z());
   const Vec3 b = q.conjugate() * Vec3(f_xy.x() / h, f_xy.y() / h, 0.f);
@@ -512,6 +516,7 @@ AttitudeSetpoint AttitudeSetpointGenerator::update(const AttitudeSetpointInput& 
       out.flags |= kAttTransition;
     }
     last_q_ = out.q;
+    last_yaw_ = in.yaw;
     last_strategy_ = p.strategy;
     have_last_ = true;
   }

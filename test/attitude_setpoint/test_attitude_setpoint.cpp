@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "support/random.hpp"
@@ -451,4 +452,78 @@ TEST(AttitudeSetpointProperties, UprightBodyZMatchesMatrixConstruction) {
         << ref.coeffs().transpose();
     ASSERT_NEAR(q.norm(), 1.f, 1e-6f);
   }
+}
+
+// What a strategy can push horizontally at its own attitude (the bounded push's capacity): the
+// largest k with the demand's horizontal direction d scaled to k, its vertical part kept, inside
+// the lateral limit in the body. Checked against a bisection on k at the strategy's attitude, over
+// random headings, demands and strategies, for a generator fresh each time and for one that has
+// just flown the same demand (which may reuse that update's attitude): both the same.
+TEST(AttitudeSetpointCapacity, LargestHorizontalPushAtTheStrategysAttitude) {
+  LateralThrustLimit limit;
+  ASSERT_TRUE(limit.setConstant(0.12f).ok);
+  std::mt19937 g(17u);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  const AttitudeStrategy strategies[] = {
+      AttitudeStrategy::MinimumTilt, AttitudeStrategy::ZeroTilt, AttitudeStrategy::FixedTilt,
+      AttitudeStrategy::FixedAttitude, AttitudeStrategy::FullPose};
+  int checked = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const AttitudeStrategy s = strategies[i % 5];
+    AttitudeSetpointParams p = withStrategy(s);
+    p.tilt_angle = 0.2f * (u(g) + 1.f);
+    p.tilt_direction = 3.f * u(g);
+    p.roll = 0.3f * u(g);
+    p.pitch = 0.3f * u(g);
+    AttitudeSetpointInput in;
+    in.thrust_ned = Vec3(0.05f * u(g), 0.05f * u(g), -0.5f + 0.1f * u(g));
+    in.yaw = 3.f * u(g);
+    in.q_pose = quatFromEuler(0.3f * u(g), 0.3f * u(g), in.yaw);
+    in.q_current = in.q_pose;
+    in.dt = 0.004f;
+    AttitudeSetpointGenerator fresh;
+    AttitudeSetpointGenerator flown;
+    ASSERT_TRUE(fresh.setParams(p).ok);
+    ASSERT_TRUE(flown.setParams(p).ok);
+    fresh.setLateralLimit(&limit);
+    flown.setLateralLimit(&limit);
+    (void)flown.update(in);
+    (void)flown.update(in);
+    const float k_fresh = fresh.horizontalCapacity(in);
+    EXPECT_EQ(flown.horizontalCapacity(in), k_fresh) << i;
+    // The oracle: the strategy's own attitude (level for minimum- and zero-tilt), then bisection.
+    uint16_t flags = 0;
+    const bool level = s == AttitudeStrategy::MinimumTilt || s == AttitudeStrategy::ZeroTilt;
+    const Quat q =
+        level ? quatFromYaw(in.yaw) : AttitudeSetpointGenerator::target(p, in, &limit, &flags);
+    const Vec2 d = in.thrust_ned.head<2>().normalized();
+    auto fits = [&](float k) {
+      const Vec3 fb = q.conjugate() * Vec3(k * d.x(), k * d.y(), in.thrust_ned.z());
+      return fb.head<2>().norm() <= 0.12f;
+    };
+    if (!fits(0.f)) {
+      EXPECT_EQ(k_fresh, 0.f) << i;  // the vertical part alone does not fit
+      continue;
+    }
+    float lo = 0.f;
+    float hi = 2.f;
+    for (int b = 0; b < 40; ++b) {
+      const float mid = 0.5f * (lo + hi);
+      (fits(mid) ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(k_fresh, lo, 1e-5f) << i << " strategy " << toString(s);
+    ++checked;
+  }
+  EXPECT_GT(checked, 2500);  // (the rest: a tilt whose vertical part alone is beyond the limit)
+  // Full-tilt tilts for anything, and no horizontal demand has no direction: no bound.
+  AttitudeSetpointGenerator full;
+  full.setLateralLimit(&limit);
+  AttitudeSetpointInput in;
+  in.thrust_ned = Vec3(0.1f, 0.f, -0.5f);
+  EXPECT_TRUE(std::isinf(full.horizontalCapacity(in)));
+  AttitudeSetpointGenerator zero;
+  ASSERT_TRUE(zero.setParams(withStrategy(AttitudeStrategy::ZeroTilt)).ok);
+  zero.setLateralLimit(&limit);
+  in.thrust_ned = Vec3(0.f, 0.f, -0.5f);
+  EXPECT_TRUE(std::isinf(zero.horizontalCapacity(in)));
 }

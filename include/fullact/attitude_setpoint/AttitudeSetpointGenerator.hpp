@@ -160,6 +160,7 @@ class AttitudeSetpointGenerator {
   bool beyond_hover_{false};
 
   Quat last_q_{Quat::Identity()};
+  float last_yaw_{0.f};  // the heading last_q_ was made for
   bool have_last_{false};
   bool transition_{false};
   AttitudeStrategy last_strategy_{AttitudeStrategy::FullTilt};
