@@ -29,19 +29,26 @@ struct Inputs {
   std::array<Vec3, kInputs> hold;  // the holding thrust (NaN: not given)
 };
 
+// Random demands: lateral part up to `lateral`, normal thrust `normal` +- `spread`, attitudes
+// within `tilt` of level at a random heading; the holding thrust at `normal` with a lateral part up
+// to `hold_lateral` (< 0: not given).
+Inputs randomInputs(unsigned seed, float lateral, float normal, float spread, float tilt,
+                    float hold_lateral) {
+  Inputs v;
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  for (int i = 0; i < kInputs; ++i) {
+    v.thrust[i] = Vec3(lateral * u(g), lateral * u(g), -normal - spread * u(g));
+    v.yaw[i] = 3.f * u(g);
+    v.q[i] = quatFromEuler(tilt * u(g), tilt * u(g), v.yaw[i]);
+    v.hold[i] = hold_lateral < 0.f ? Vec3(kNaN, kNaN, kNaN)
+                                   : Vec3(hold_lateral * u(g), hold_lateral * u(g), -normal);
+  }
+  return v;
+}
+
 const Inputs& inputs() {
-  static const Inputs in = [] {
-    Inputs v;
-    std::mt19937 g(7u);
-    std::uniform_real_distribution<float> u(-1.f, 1.f);
-    for (int i = 0; i < kInputs; ++i) {
-      v.thrust[i] = Vec3(0.4f * u(g), 0.4f * u(g), -0.5f - 0.3f * u(g));
-      v.yaw[i] = 3.f * u(g);
-      v.q[i] = quatFromEuler(0.2f * u(g), 0.2f * u(g), v.yaw[i]);
-      v.hold[i] = Vec3(kNaN, kNaN, kNaN);
-    }
-    return v;
-  }();
+  static const Inputs in = randomInputs(7u, 0.4f, 0.5f, 0.3f, 0.2f, -1.f);
   return in;
 }
 
@@ -49,18 +56,7 @@ const Inputs& inputs() {
 // equivalent tilt), around the paper hexarotor's hover thrust, which also holds the vehicle. The
 // guard watches these but does not act.
 const Inputs& inputsWithinAuthority() {
-  static const Inputs in = [] {
-    Inputs v;
-    std::mt19937 g(8u);
-    std::uniform_real_distribution<float> u(-1.f, 1.f);
-    for (int i = 0; i < kInputs; ++i) {
-      v.thrust[i] = Vec3(0.05f * u(g), 0.05f * u(g), -0.53f - 0.1f * u(g));
-      v.yaw[i] = 3.f * u(g);
-      v.q[i] = quatFromEuler(0.05f * u(g), 0.05f * u(g), v.yaw[i]);
-      v.hold[i] = Vec3(0.01f * u(g), 0.01f * u(g), -0.53f);
-    }
-    return v;
-  }();
+  static const Inputs in = randomInputs(8u, 0.05f, 0.53f, 0.1f, 0.05f, 0.01f);
   return in;
 }
 
