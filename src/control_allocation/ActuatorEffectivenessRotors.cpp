@@ -27,14 +27,12 @@ bool ActuatorEffectivenessRotors::geometryChanged(const ParameterStore& store) c
 Result ActuatorEffectivenessRotors::read(const ParameterStore& store) {
   AirframeGeometry geometry;
   Result r = readGeometry(store, geometry);
-  Effectiveness eff;
   if (r) {
-    r = eff.setGeometry(geometry);
+    r = effectiveness_.setGeometry(geometry);  // (refused: unchanged; no copy on the stack)
   }
   if (!r) {
     return r;
   }
-  effectiveness_ = eff;
   generation_ = geometryGeneration(store);
   return Result::success();
 }

@@ -56,7 +56,7 @@ Result readGeometry(const ParameterStore& store, AirframeGeometry& out) {
   return Result::success();
 }
 
-Result configure(ControlAllocator& module, const ParameterStore& store) {
+Result configure(ControlAllocation& module, const ParameterStore& store) {
   ControlAllocatorParams p;
   readParams(store, p);
   return module.setParams(p);

@@ -17,24 +17,50 @@ constexpr int kLevelCount[4] = {4, 4, 3, 2};
 
 }  // namespace
 
-Result ControlAllocator::setEffectiveness(const Effectiveness& effectiveness) {
+Result ControlAllocation::setEffectiveness(const Effectiveness& effectiveness) {
   if (!effectiveness.valid()) {
     return Result::failure("effectiveness has no valid geometry");
   }
-  eff_ = effectiveness;
+  eff_ = &effectiveness;
   configureLp();
   return Result::success();
 }
 
+ControlAllocator::ControlAllocator(const ControlAllocator& other)
+    : ControlAllocation(other), own_(other.own_) {
+  if (bound()) {
+    rebind(&own_);
+  }
+}
+
+ControlAllocator& ControlAllocator::operator=(const ControlAllocator& other) {
+  if (this != &other) {
+    ControlAllocation::operator=(other);
+    own_ = other.own_;
+    if (bound()) {
+      rebind(&own_);
+    }
+  }
+  return *this;
+}
+
+Result ControlAllocator::setEffectiveness(const Effectiveness& effectiveness) {
+  if (!effectiveness.valid()) {
+    return Result::failure("effectiveness has no valid geometry");
+  }
+  own_ = effectiveness;
+  return ControlAllocation::setEffectiveness(own_);
+}
+
 Result ControlAllocator::setFailedRotors(uint32_t mask) {
-  const Result r = eff_.setFailedRotors(mask);
-  if (r) {
+  const Result r = own_.setFailedRotors(mask);
+  if (r && bound()) {
     configureLp();
   }
   return r;
 }
 
-void ControlAllocator::setPriority(AllocationPriority priority) {
+void ControlAllocation::setPriority(AllocationPriority priority) {
   priority_ = priority;
   configureLp();
 }
@@ -53,8 +79,12 @@ void ControlAllocator::setPriority(AllocationPriority priority) {
 //          fall back to the nearest point (in that frame's L1 sense);
 //   2k+1   maximize sigma_k.
 // The LP keeps every earlier objective at its optimum, so higher levels are never degraded.
-void ControlAllocator::configureLp() {
-  const int n = eff_.rotorCount();
+void ControlAllocation::configureLp() {
+  if (eff_ == nullptr) {
+    return;  // (set by setEffectiveness)
+  }
+  const Effectiveness& eff = *eff_;
+  const int n = eff.rotorCount();
   const int prio = static_cast<int>(priority_);
   const int levels = kLevelCount[prio];
   lp_.reset(6, n + levels, 2 * levels);
@@ -63,7 +93,7 @@ void ControlAllocator::configureLp() {
     lp_.setWeight(2 * kLevels[prio][r], r, 1.f);
   }
   for (int j = 0; j < n; ++j) {
-    lp_.setBounds(j, eff_.uMin()(j), eff_.uMax()(j));
+    lp_.setBounds(j, eff.uMin()(j), eff.uMax()(j));
   }
   for (int k = 0; k < levels; ++k) {
     lp_.setCost(2 * k + 1, n + k, -1.f);
@@ -90,7 +120,7 @@ Result ControlAllocatorParams::validate() const {
   return Result::success();
 }
 
-Result ControlAllocator::setPivotLimit(int pivots) {
+Result ControlAllocation::setPivotLimit(int pivots) {
   if (pivots < 1 || pivots > kMaxPivots) {
     return Result::failure("allocation pivot limit out of range [1, 64]");
   }
@@ -98,7 +128,7 @@ Result ControlAllocator::setPivotLimit(int pivots) {
   return Result::success();
 }
 
-Result ControlAllocator::setParams(const ControlAllocatorParams& params) {
+Result ControlAllocation::setParams(const ControlAllocatorParams& params) {
   const Result r = params.validate();
   if (!r) {
     return r;
@@ -110,28 +140,30 @@ Result ControlAllocator::setParams(const ControlAllocatorParams& params) {
   return Result::success();
 }
 
-int ControlAllocator::levelOf(int axis) const { return kLevels[static_cast<int>(priority_)][axis]; }
-int ControlAllocator::levelCount() const { return kLevelCount[static_cast<int>(priority_)]; }
+int ControlAllocation::levelOf(int axis) const {
+  return kLevels[static_cast<int>(priority_)][axis];
+}
+int ControlAllocation::levelCount() const { return kLevelCount[static_cast<int>(priority_)]; }
 
-bool ControlAllocator::inBounds(const Rotors& u, float tol) const {
-  for (int i = 0; i < eff_.rotorCount(); ++i) {
-    if (u(i) < eff_.uMin()(i) - tol || u(i) > eff_.uMax()(i) + tol) {
+bool ControlAllocation::inBounds(const Rotors& u, float tol) const {
+  for (int i = 0; i < eff_->rotorCount(); ++i) {
+    if (u(i) < eff_->uMin()(i) - tol || u(i) > eff_->uMax()(i) + tol) {
       return false;
     }
   }
   return true;
 }
 
-ControlAllocator::Rotors ControlAllocator::allocatePseudoInverseClip(const Wrench& d) const {
-  const Rotors u = eff_.pseudoInverseTimes(d);
-  return u.cwiseMax(eff_.uMin()).cwiseMin(eff_.uMax());
+ControlAllocation::Rotors ControlAllocation::allocatePseudoInverseClip(const Wrench& d) const {
+  const Rotors u = eff_->pseudoInverseTimes(d);
+  return u.cwiseMax(eff_->uMin()).cwiseMin(eff_->uMax());
 }
 
-ControlAllocator::Rotors ControlAllocator::allocateSequentialDesaturation(const Wrench& d) const {
-  const int n = eff_.rotorCount();
-  const auto& P = eff_.pseudoInverse();
-  const Rotors& lo = eff_.uMin();
-  const Rotors& hi = eff_.uMax();
+ControlAllocation::Rotors ControlAllocation::allocateSequentialDesaturation(const Wrench& d) const {
+  const int n = eff_->rotorCount();
+  const auto& P = eff_->pseudoInverse();
+  const Rotors& lo = eff_->uMin();
+  const Rotors& hi = eff_->uMax();
 
   // Gain k such that u + k v brings the saturated rotors back inside [lo, upper] (sum of the most
   // negative and the most positive needed gain, so saturations on both sides partly cancel).
@@ -187,15 +219,15 @@ ControlAllocator::Rotors ControlAllocator::allocateSequentialDesaturation(const 
   return u.cwiseMax(lo).cwiseMin(hi);
 }
 
-ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, int& iterations,
-                                                               AllocationStatus& status) {
-  const int n = eff_.rotorCount();
-  const auto& B = eff_.matrix();
-  const Rotors& lo = eff_.uMin();
-  const Rotors& hi = eff_.uMax();
-  const Rotors u_pinv = eff_.pseudoInverseTimes(d);
+ControlAllocation::Rotors ControlAllocation::allocatePrioritized(const Wrench& d, int& iterations,
+                                                                 AllocationStatus& status) {
+  const int n = eff_->rotorCount();
+  const auto& B = eff_->matrix();
+  const Rotors& lo = eff_->uMin();
+  const Rotors& hi = eff_->uMax();
+  const Rotors u_pinv = eff_->pseudoInverseTimes(d);
   iterations = 0;
-  if (inBounds(u_pinv, 0.f) && (eff_.wrenchOf(u_pinv) - d).cwiseAbs().maxCoeff() < 1e-6f) {
+  if (inBounds(u_pinv, 0.f) && (eff_->wrenchOf(u_pinv) - d).cwiseAbs().maxCoeff() < 1e-6f) {
     return u_pinv;
   }
 
@@ -268,7 +300,7 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
   // The simplex ends on a vertex (many rotors at a limit). Among the commands that produce the same
   // wrench, move along the segment toward the pseudo-inverse of that wrench as far as the box
   // allows: smoother commands, identical achieved wrench.
-  const Rotors u_ref = eff_.pseudoInverseTimes(eff_.wrenchOf(u_lp));
+  const Rotors u_ref = eff_->pseudoInverseTimes(eff_->wrenchOf(u_lp));
   float t = 0.f;
   for (int j = 0; j < n; ++j) {
     const float span = u_lp(j) - u_ref(j);
@@ -283,9 +315,9 @@ ControlAllocator::Rotors ControlAllocator::allocatePrioritized(const Wrench& d, 
   return u.cwiseMax(lo).cwiseMin(hi);
 }
 
-AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& thrust_sp) {
+AllocationOutput ControlAllocation::allocate(const Vec3& torque_sp, const Vec3& thrust_sp) {
   AllocationOutput out;
-  if (!eff_.valid()) {
+  if (eff_ == nullptr || !eff_->valid()) {
     return out;
   }
   Wrench d;
@@ -303,11 +335,11 @@ AllocationOutput ControlAllocator::allocate(const Vec3& torque_sp, const Vec3& t
     case AllocationMethod::Prioritized:
     default: u = allocatePrioritized(d, out.iterations, out.status); break;
   }
-  const int n = eff_.rotorCount();
+  const int n = eff_->rotorCount();
   for (int i = n; i < kMaxRotors; ++i) {
     u(i) = 0.f;
   }
-  const Wrench achieved = eff_.wrenchOf(u);
+  const Wrench achieved = eff_->wrenchOf(u);
   out.count = n;
   Eigen::Map<Rotors>(out.u.data()) = u;
   out.torque_achieved = achieved.head<3>();

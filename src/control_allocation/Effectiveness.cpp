@@ -25,7 +25,26 @@ int computePseudoInverse(const Effectiveness::Matrix& norm, Effectiveness::Pseud
   return rank;
 }
 
+// The physical effectiveness of the rotors not in `failed` (the failed ones' columns are zero).
+Effectiveness::Matrix physicalColumns(const AirframeGeometry& g, uint32_t failed) {
+  Effectiveness::Matrix phys = Effectiveness::Matrix::Zero();
+  for (int i = 0; i < g.count; ++i) {
+    if (((failed >> i) & 1u) != 0u) {
+      continue;
+    }
+    const RotorGeometry& r = g.rotors[i];
+    const Vec3 force = r.ct * r.axis.normalized();
+    phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
+    phys.block<3, 1>(3, i) = force;
+  }
+  return phys;
+}
+
 }  // namespace
+
+Effectiveness::Matrix Effectiveness::physicalMatrix() const {
+  return count_ > 0 ? physicalColumns(geometry_, failed_) : Matrix::Zero();
+}
 
 Result Effectiveness::setGeometry(const AirframeGeometry& g) {
   const Result v = validateGeometry(g);
@@ -69,28 +88,21 @@ Result Effectiveness::setFailedRotors(uint32_t mask, float failed_min) {
   if (mask == failed_ && failed_min == failed_min_) {
     return Result::success();
   }
-  Matrix phys = Matrix::Zero();
-  RotorVector lo = RotorVector::Zero();
-  RotorVector hi = RotorVector::Zero();
+  // (Nothing can fail from here on: computed in place, no copies on the stack.)
+  normalized_ = physicalColumns(geometry_, mask);
+  u_min_.setZero();
+  u_max_.setZero();
   for (int i = 0; i < count_; ++i) {
     if (((mask >> i) & 1u) != 0u) {
       continue;  // failed: zero column, range [0, 0]
     }
     const RotorGeometry& r = geometry_.rotors[i];
-    const Vec3 force = r.ct * r.axis.normalized();
-    phys.block<3, 1>(0, i) = r.position.cross(force) - r.km * force;
-    phys.block<3, 1>(3, i) = force;
-    lo(i) = r.bidirectional ? -1.f : (mask != 0u ? std::fmin(r.u_min, failed_min) : r.u_min);
-    hi(i) = 1.f;
+    u_min_(i) = r.bidirectional ? -1.f : (mask != 0u ? std::fmin(r.u_min, failed_min) : r.u_min);
+    u_max_(i) = 1.f;
   }
-  Matrix norm = phys;
-  norm.topRows<3>() /= f_max_ * arm_;
-  norm.bottomRows<3>() /= f_max_;
-  rank_ = computePseudoInverse(norm, pinv_);
-  physical_ = phys;
-  normalized_ = norm;
-  u_min_ = lo;
-  u_max_ = hi;
+  normalized_.topRows<3>() /= f_max_ * arm_;
+  normalized_.bottomRows<3>() /= f_max_;
+  rank_ = computePseudoInverse(normalized_, pinv_);
   failed_ = mask;
   failed_min_ = failed_min;
   return Result::success();

@@ -61,7 +61,7 @@ Result FlightController::applyGeometry(bool in_one_go) {
   }
   if (r) {
     attitude_generator_.setFullyActuated(effectiveness().fullyActuated());
-    attitude_generator_.checkHoverEnvelope(config_.position.hover_thrust);
+    attitude_generator_.checkHoverEnvelope(position_control_.params().hover_thrust);
     syncFailureFlight();
     geometry_pending_ = false;
   }
@@ -75,7 +75,8 @@ Result FlightController::applyParameters() {
   readParams(params_, c);
   Result r = c.validate();
   if (r) {
-    config_ = c;
+    controller_params_ = c.controller;
+    ca_priority_ = c.allocation.priority;
     const FlightControllerParams& fc = c.controller;
     keepFirst(r, pos_loop_.setRate(fc.pos_loop_hz));
     keepFirst(r, att_loop_.setRate(fc.att_loop_hz));

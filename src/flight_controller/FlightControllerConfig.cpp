@@ -1,5 +1,7 @@
 #include "fullact/flight_controller/FlightControllerConfig.hpp"
 
+#include "fullact/flight_controller/FlightController.hpp"
+
 namespace fullact {
 
 Result FlightControllerParams::validate() const {
@@ -54,6 +56,23 @@ void readParams(const ParameterStore& store, FlightControllerConfig& out) {
   readParams(store, out.failure_flight);
   readParams(store, out.navigator);
   readParams(store, out.tasks);
+}
+
+FlightControllerConfig FlightController::config() const {
+  FlightControllerConfig c;
+  c.controller = controller_params_;
+  c.position = position_control_.params();
+  c.attitude_setpoint = attitude_generator_.params();
+  c.thrust_setpoint = thrust_generator_.params();
+  c.attitude = attitude_control_.params();
+  c.rate = rate_control_.params();
+  c.allocation = {allocator_.method(), ca_priority_};
+  c.commander = commander_.params();
+  c.failure_detector = failure_detector_.params();
+  c.failure_flight = failure_flight_.params();
+  c.navigator = navigator_.params();
+  c.tasks = modes_.params();
+  return c;
 }
 
 }  // namespace fullact

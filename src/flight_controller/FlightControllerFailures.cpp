@@ -28,7 +28,7 @@ void FlightController::syncFailureFlight() {
   // The failure flight needs roll and pitch kept first and yaw alone in its level, so that an
   // unattainable yaw sign ends at the edge of the yaw range instead of scaling the torque down.
   allocator_.setPriority(failure_flight_.active() ? AllocationPriority::RollPitchYawThrustLateral
-                                                  : config_.allocation.priority);
+                                                  : ca_priority_);
 }
 
 Result FlightController::setFailureFlightParams(const FailureFlightParams& params) {

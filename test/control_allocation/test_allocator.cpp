@@ -383,3 +383,58 @@ TEST(ControlAllocator, WarmStartReachesTheColdOptimum) {
   }
   EXPECT_LE(differ, 6);
 }
+
+// ControlAllocation (the flight controller's: over an effectiveness it does not own) and
+// ControlAllocator (its own copy), and copies of the latter made by construction and by assignment,
+// give the same commands bit for bit, call after call (the LP's warm start included), on every
+// airframe and method, intact and after a rotor failure. A copy uses its own effectiveness: a
+// failure set on the original does not reach it.
+TEST(ControlAllocator, InPlaceAndOwnCopyGiveTheSameCommands) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  for (const char* file : kAllAirframes) {
+    for (AllocationMethod m : kMethods) {
+      Effectiveness eff = test::loadEffectiveness(file);
+      ControlAllocation in_place;
+      ASSERT_TRUE(in_place.setEffectiveness(eff));
+      in_place.setMethod(m);
+      ControlAllocator own = makeAllocator(file, m);
+      ControlAllocator constructed(own);
+      ControlAllocator assigned;
+      assigned = own;
+      ASSERT_NE(&constructed.effectiveness(), &own.effectiveness());
+      ASSERT_NE(&assigned.effectiveness(), &own.effectiveness());
+      for (int phase = 0; phase < 2; ++phase) {
+        if (phase == 1) {  // rotor 1 fails: the in-place one is told again, the others fail it
+          ASSERT_TRUE(eff.setFailedRotors(1u << 1));
+          ASSERT_TRUE(in_place.setEffectiveness(eff));
+          ASSERT_TRUE(own.setFailedRotors(1u << 1));
+          EXPECT_EQ(constructed.effectiveness().failedRotors(), 0u);
+          ASSERT_TRUE(constructed.setFailedRotors(1u << 1));
+          ASSERT_TRUE(assigned.setFailedRotors(1u << 1));
+        }
+        for (int k = 0; k < 400; ++k) {
+          const Vec3 t(0.3f * U(rng), 0.3f * U(rng), 0.1f * U(rng));
+          const Vec3 f(0.3f * U(rng), 0.3f * U(rng), -0.5f + 0.4f * U(rng));
+          const AllocationOutput a = in_place.allocate(t, f);
+          for (ControlAllocator* other : {&own, &constructed, &assigned}) {
+            const AllocationOutput b = other->allocate(t, f);
+            ASSERT_EQ(a.u, b.u) << file << " method " << static_cast<int>(m) << " k " << k;
+            ASSERT_EQ(a.iterations, b.iterations) << file << " k " << k;
+            ASSERT_EQ(a.saturation_positive, b.saturation_positive) << file << " k " << k;
+            ASSERT_EQ(a.saturation_negative, b.saturation_negative) << file << " k " << k;
+          }
+          if (phase == 1) {
+            ASSERT_EQ(a.u[1], 0.f) << file;  // the failed rotor is not used
+          }
+        }
+      }
+    }
+  }
+  // Without an effectiveness, zeros.
+  ControlAllocation none;
+  EXPECT_EQ(none.allocate(Vec3(0.1f, 0.f, 0.f), Vec3(0.f, 0.f, -0.5f)).count, 0);
+  const Effectiveness empty;
+  EXPECT_FALSE(none.setEffectiveness(empty));
+  EXPECT_EQ(none.allocate(Vec3(0.1f, 0.f, 0.f), Vec3(0.f, 0.f, -0.5f)).count, 0);
+}

@@ -229,3 +229,30 @@ TEST(Geometry, FromParameters) {
   EXPECT_EQ(g.count, 3);
   EXPECT_FLOAT_EQ(g.rotors[0].u_min, 0.f);
 }
+
+// The physical matrix (computed on demand from the geometry, not kept) is the normalized one in N m
+// and N, column for column, with a failed rotor's column zero like its normalized one.
+TEST(Effectiveness, PhysicalMatrixIsTheNormalizedOneInUnits) {
+  for (const char* file : {"paper_hexa.params", "hexa_x_tilt.params", "hexa_x.params",
+                           "quad_x.params", "quad_tilt.params", "omni_octo.params"}) {
+    Effectiveness eff = test::loadEffectiveness(file);
+    for (uint32_t mask : {0u, 1u, 1u << 2, 3u}) {
+      ASSERT_TRUE(eff.setFailedRotors(mask)) << file;
+      const Effectiveness::Matrix P = eff.physicalMatrix();
+      const Effectiveness::Matrix& B = eff.matrix();
+      const float scale = P.cwiseAbs().maxCoeff();
+      ASSERT_GT(scale, 0.f);
+      for (int j = 0; j < kMaxRotors; ++j) {
+        for (int r = 0; r < 6; ++r) {
+          const float unit = r < 3 ? eff.torqueScale() : eff.maxThrust();
+          EXPECT_NEAR(P(r, j), B(r, j) * unit, 1e-6f * scale)
+              << file << " row " << r << " col " << j;
+        }
+        if (j >= eff.rotorCount() || ((mask >> j) & 1u) != 0u) {
+          EXPECT_EQ(P.col(j).cwiseAbs().maxCoeff(), 0.f) << file << " col " << j;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(Effectiveness{}.physicalMatrix().cwiseAbs().maxCoeff(), 0.f);
+}

@@ -511,3 +511,60 @@ TEST(FlightController, UncontrolledYawKeepsTheHeading) {
   EXPECT_NEAR(yaw, 1.0, 0.05);
   EXPECT_LT(s.error(sp.position).norm(), 0.1);
 }
+
+namespace {
+
+// A field of every part of the configuration (config() assembles it from the modules).
+void expectConfigOf(const FlightControllerConfig& got, const ParameterStore& store) {
+  FlightControllerConfig want;
+  readParams(store, want);
+  EXPECT_EQ(got.controller.lat_max, want.controller.lat_max);
+  EXPECT_EQ(got.controller.rate_loop_hz, want.controller.rate_loop_hz);
+  EXPECT_EQ(got.position.hover_thrust, want.position.hover_thrust);
+  EXPECT_EQ(got.position.vel_p, want.position.vel_p);
+  EXPECT_EQ(got.attitude_setpoint.strategy, want.attitude_setpoint.strategy);
+  EXPECT_EQ(got.thrust_setpoint.strategy, want.thrust_setpoint.strategy);
+  EXPECT_EQ(got.attitude.gain, want.attitude.gain);
+  EXPECT_EQ(got.rate.gain_p, want.rate.gain_p);
+  EXPECT_EQ(got.allocation.method, want.allocation.method);
+  EXPECT_EQ(got.allocation.priority, want.allocation.priority);
+  EXPECT_EQ(got.commander.rc_loss_timeout, want.commander.rc_loss_timeout);
+  EXPECT_EQ(got.failure_detector.delay, want.failure_detector.delay);
+  EXPECT_EQ(got.failure_flight.enabled, want.failure_flight.enabled);
+  EXPECT_EQ(got.navigator.acceptance_radius, want.navigator.acceptance_radius);
+  EXPECT_EQ(got.tasks.manual.vel_manual, want.tasks.manual.vel_manual);
+  EXPECT_EQ(got.tasks.autos.trajectory.cruise_xy, want.tasks.autos.trajectory.cruise_xy);
+  EXPECT_EQ(got.tasks.autos.takeoff.speed, want.tasks.autos.takeoff.speed);
+  EXPECT_EQ(got.tasks.autos.land_speed, want.tasks.autos.land_speed);
+}
+
+}  // namespace
+
+// The parameters in force are kept once, in the modules: config() gives what the store says after
+// init() and after a push in flight, and CA_PRIO stays the configured one while a rotor failure has
+// the allocation fly the failure flight's priority.
+TEST(FlightController, ConfigIsWhatTheModulesWereGiven) {
+  Sim s;
+  ASSERT_TRUE(s.params.setFloat(ParamId::MC_ROLLRATE_P, 0.2f).ok);
+  ASSERT_TRUE(s.params.setInt(ParamId::CA_PRIO, 2).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::FA_LAT_MAX, 0.2f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::COM_RC_LOSS_T, 1.f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::FA_FD_DELAY, 0.3f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::NAV_ACC_RAD, 3.f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_XY_CRUISE, 6.f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_TKO_SPEED, 2.f).ok);
+  ASSERT_TRUE(s.init());
+  expectConfigOf(s.fc.config(), s.params);
+  EXPECT_EQ(s.fc.config().allocation.priority, AllocationPriority::TorqueThrustLateral);
+  ASSERT_TRUE(s.takeoff());
+  ASSERT_TRUE(s.params.setInt(ParamId::CA_METHOD, 0).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MPC_XY_CRUISE, 4.f).ok);
+  ASSERT_TRUE(s.params.setFloat(ParamId::MC_ROLLRATE_P, 0.18f).ok);
+  s.run(0.01);
+  expectConfigOf(s.fc.config(), s.params);
+  EXPECT_FLOAT_EQ(s.fc.config().tasks.autos.trajectory.cruise_xy, 4.f);
+  ASSERT_TRUE(s.fc.setFailedRotors(1u << 1).ok);
+  s.run(0.01);
+  EXPECT_EQ(s.fc.config().allocation.priority, AllocationPriority::TorqueThrustLateral);
+  expectConfigOf(s.fc.config(), s.params);
+}

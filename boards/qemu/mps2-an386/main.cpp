@@ -235,7 +235,7 @@ void printSize(const char* what, size_t n) { board::writeInt(what, static_cast<i
 
 int benchCommand(int argc, char** argv) {
   printSize("sizeof FlightController", sizeof(FlightController));
-  printSize("sizeof ControlAllocator", sizeof(ControlAllocator));
+  printSize("sizeof ControlAllocation", sizeof(ControlAllocation));
   printSize("sizeof ActuatorEffectivenessRotors", sizeof(ActuatorEffectivenessRotors));
   printSize("sizeof Effectiveness", sizeof(Effectiveness));
   printSize("sizeof LateralThrustLimit", sizeof(LateralThrustLimit));

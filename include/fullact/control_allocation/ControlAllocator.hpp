@@ -17,6 +17,8 @@
 //                             pseudo-inverse of the achieved wrench as far as the limits allow,
 //                             which changes no achieved axis.
 // Real-time: fixed-size storage inside the object, no heap, at most kMaxPivots simplex pivots.
+// ControlAllocation uses an effectiveness owned elsewhere (the flight controller's airframe);
+// ControlAllocator holds its own copy.
 #pragma once
 
 #include <array>
@@ -78,9 +80,13 @@ struct AllocationOutput {
   AllocationStatus status{AllocationStatus::Ok};
 };
 
-class ControlAllocator {
+// The allocation over an effectiveness owned elsewhere (the flight controller's airframe,
+// ActuatorEffectivenessRotors, so the 1.5 KB effectiveness exists once in the controller). The
+// effectiveness must outlive the allocation, and setEffectiveness is called again after every
+// change of it (a geometry load, a rotor failure): the LP's constant parts are taken from it then.
+class ControlAllocation {
  public:
-  ControlAllocator() { lp_.setWarmStart(true); }
+  ControlAllocation() { lp_.setWarmStart(true); }
 
   static constexpr int kMaxPivots = 64;
   static constexpr float kSaturationTolerance = 1e-5f;
@@ -97,12 +103,10 @@ class ControlAllocator {
   // ten); off, every call starts cold from the pseudo-inverse. Same optimum either way.
   void setWarmStart(bool on) { lp_.setWarmStart(on); }
 
-  // Takes a copy of the effectiveness (valid() required).
+  // Uses `effectiveness` in place (valid() required; refused: the previous one kept). A temporary
+  // is refused at compile time; ControlAllocator takes a copy instead.
   Result setEffectiveness(const Effectiveness& effectiveness);
-  const Effectiveness& effectiveness() const { return eff_; }
-  // Rotor failures (Effectiveness::setFailedRotors on the allocator's effectiveness): a failed
-  // rotor's command is 0 from the next allocate() on. Refused: nothing changes.
-  Result setFailedRotors(uint32_t mask);
+  Result setEffectiveness(const Effectiveness&& effectiveness) = delete;
 
   Result setParams(const ControlAllocatorParams& params);  // refused: previous ones kept
   ControlAllocatorParams params() const { return {method_, priority_}; }
@@ -120,6 +124,12 @@ class ControlAllocator {
   // Non-finite setpoint components are treated as 0. Without a valid effectiveness, returns zeros.
   AllocationOutput allocate(const Vec3& torque_sp, const Vec3& thrust_sp);
 
+ protected:
+  // The effectiveness in use is now `eff` (a copy of the one in use, the LP already set for it).
+  void rebind(const Effectiveness* eff) { eff_ = eff; }
+  bool bound() const { return eff_ != nullptr; }
+  void configureLp();  // the parts of the LP that only change with geometry and priority
+
  private:
   using Wrench = Eigen::Matrix<float, 6, 1>;
   using Rotors = Effectiveness::RotorVector;
@@ -127,9 +137,8 @@ class ControlAllocator {
   Rotors allocateSequentialDesaturation(const Wrench& d) const;
   Rotors allocatePrioritized(const Wrench& d, int& iterations, AllocationStatus& status);
   bool inBounds(const Rotors& u, float tol) const;
-  void configureLp();  // the parts of the LP that only change with geometry and priority
 
-  Effectiveness eff_{};
+  const Effectiveness* eff_{nullptr};
   AllocationMethod method_{AllocationMethod::Prioritized};
   AllocationPriority priority_{AllocationPriority::RollPitchYawThrustLateral};
   int pivot_limit_{kMaxPivots};
@@ -139,10 +148,30 @@ class ControlAllocator {
   LexicographicSimplex<float, 6, kMaxRotors + kMaxLevels, 2 * kMaxLevels> lp_{};
 };
 
+// The allocation with its own copy of the effectiveness: for a user without an airframe object
+// (tools, tests, benchmarks).
+class ControlAllocator : public ControlAllocation {
+ public:
+  ControlAllocator() = default;
+  ControlAllocator(const ControlAllocator& other);
+  ControlAllocator& operator=(const ControlAllocator& other);
+  ~ControlAllocator() = default;
+
+  // Takes a copy of the effectiveness (valid() required; refused: the previous one kept).
+  Result setEffectiveness(const Effectiveness& effectiveness);
+  const Effectiveness& effectiveness() const { return own_; }
+  // Rotor failures (Effectiveness::setFailedRotors on the allocator's effectiveness): a failed
+  // rotor's command is 0 from the next allocate() on. Refused: nothing changes.
+  Result setFailedRotors(uint32_t mask);
+
+ private:
+  Effectiveness own_{};
+};
+
 // Reads CA_ROTOR_COUNT, CA_ROTORn_* and CA_R_REV from the store (see geometryFromParameters).
 Result readGeometry(const ParameterStore& store, AirframeGeometry& out);
 
 // CA_METHOD and CA_PRIO into the allocator (the geometry goes in through setEffectiveness).
-Result configure(ControlAllocator& module, const ParameterStore& store);
+Result configure(ControlAllocation& module, const ParameterStore& store);
 
 }  // namespace fullact

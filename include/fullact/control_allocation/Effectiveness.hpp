@@ -37,8 +37,8 @@ class Effectiveness {
   int rotorCount() const { return count_; }
   const AirframeGeometry& geometry() const { return geometry_; }
 
-  const Matrix& matrix() const { return normalized_; }          // normalized units
-  const Matrix& physicalMatrix() const { return physical_; }    // N m and N
+  const Matrix& matrix() const { return normalized_; }  // normalized units
+  Matrix physicalMatrix() const;  // N m and N (computed from the geometry: not kept in RAM)
   const PseudoInverse& pseudoInverse() const { return pinv_; }  // Moore-Penrose, of matrix()
 
   // matrix() u and pseudoInverse() w over the configured rotors only (the other columns and rows
@@ -65,7 +65,6 @@ class Effectiveness {
  private:
   AirframeGeometry geometry_{};
   int count_{0};
-  Matrix physical_{Matrix::Zero()};
   Matrix normalized_{Matrix::Zero()};
   PseudoInverse pinv_{PseudoInverse::Zero()};
   RotorVector u_min_{RotorVector::Zero()};

@@ -169,13 +169,15 @@ class FlightController {
   const LateralThrustLimit& lateralLimit() const { return airframe_.lateralLimit(); }
   bool lateralLimitComplete() const { return airframe_.tableComplete(); }
   const PositionControl& positionControl() const { return position_control_; }
-  const FlightControllerConfig& config() const { return config_; }  // the parameters in force
+  // The parameters in force, as the modules hold them (kept once, in the modules).
+  FlightControllerConfig config() const;
 
   // The largest tilt (rad) the airframe holds at hover thrust when the lateral thrust it needs
   // points along `body_direction` (rad, body x-y plane), from the lateral limit in force. A report
   // for tools and ground stations (a few hundred table look-ups), not for the control loop.
   float hoverTiltLimit(float body_direction) const {
-    return airframe_.lateralLimit().holdableTilt(body_direction, config_.position.hover_thrust);
+    return airframe_.lateralLimit().holdableTilt(body_direction,
+                                                 position_control_.params().hover_thrust);
   }
 
  private:
@@ -200,7 +202,9 @@ class FlightController {
   void resetControllers();
 
   const ParameterStore& params_;
-  FlightControllerConfig config_{};
+  FlightControllerParams controller_params_{};  // (the other parameters live in the modules)
+  AllocationPriority ca_priority_{
+      ControlAllocatorParams{}.priority};  // CA_PRIO (the allocator's is the failure flight's then)
   uint32_t seen_generation_{0};
   bool params_seen_{false};
   bool initialized_{false};
@@ -212,7 +216,7 @@ class FlightController {
   AttitudeControl attitude_control_{};
   RateControl rate_control_{};
   ActuatorEffectivenessRotors airframe_{};
-  ControlAllocator allocator_{};
+  ControlAllocation allocator_{};  // over airframe_'s effectiveness
   Commander commander_{};
   FailureDetector failure_detector_{};
   FailureFlight failure_flight_{};
