@@ -40,18 +40,39 @@ Result FlightModeManager::setParams(const FlightTasksParams& params) {
   if (!r) {
     return r;
   }
-  params_ = params;
-  r = stabilized_.setParams(params.manual);
-  if (r) r = altitude_.setParams(params.manual);
-  if (r) r = position_.setParams(params.manual);
+  r = manualBase().setParams(params.manual);
   return r ? auto_.setParams(params.autos) : r;
 }
 
+FlightTaskManualBase& FlightModeManager::manualBase() {
+  if (auto* t = std::get_if<FlightTaskManualPosition>(&manual_)) return *t;
+  if (auto* t = std::get_if<FlightTaskManualAltitude>(&manual_)) return *t;
+  return *std::get_if<FlightTaskManualStabilized>(&manual_);
+}
+
+const FlightTaskManualBase& FlightModeManager::manualBase() const {
+  if (const auto* t = std::get_if<FlightTaskManualPosition>(&manual_)) return *t;
+  if (const auto* t = std::get_if<FlightTaskManualAltitude>(&manual_)) return *t;
+  return *std::get_if<FlightTaskManualStabilized>(&manual_);  // (never valueless: no exceptions)
+}
+
+template <typename Task>
+TrajectorySetpoint FlightModeManager::runManual(bool start, float dt,
+                                                const FlightTaskState& state) {
+  if (start && !std::holds_alternative<Task>(manual_)) {
+    const ManualTaskParams params = manualBase().params();
+    const ManualControlSetpoint sticks = manualBase().sticks();
+    Task& task = manual_.template emplace<Task>();
+    (void)task.setParams(params);  // (accepted before)
+    task.setSticks(sticks);
+  }
+  Task& task = *std::get_if<Task>(&manual_);
+  if (start) task.activate(state);
+  return task.update(dt, state);
+}
+
 void FlightModeManager::setManualControl(const ManualControlSetpoint& sticks) {
-  sticks_ = sticks;
-  stabilized_.setSticks(sticks);
-  altitude_.setSticks(sticks);
-  position_.setSticks(sticks);
+  manualBase().setSticks(sticks);
 }
 
 void FlightModeManager::setRawSetpoint(const TrajectorySetpoint& setpoint) {
@@ -70,14 +91,11 @@ TrajectorySetpoint FlightModeManager::update(float dt, NavState nav_state,
   active_ = task;
   switch (task) {
     case FlightTaskIndex::ManualStabilized:
-      if (start) stabilized_.activate(state);
-      return stabilized_.update(dt, state);
+      return runManual<FlightTaskManualStabilized>(start, dt, state);
     case FlightTaskIndex::ManualAltitude:
-      if (start) altitude_.activate(state);
-      return altitude_.update(dt, state);
+      return runManual<FlightTaskManualAltitude>(start, dt, state);
     case FlightTaskIndex::ManualPosition:
-      if (start) position_.activate(state);
-      return position_.update(dt, state);
+      return runManual<FlightTaskManualPosition>(start, dt, state);
     case FlightTaskIndex::Auto:
       if (start) auto_.activate(state);
       auto_.setTriplet(triplet);
@@ -101,7 +119,7 @@ bool FlightModeManager::takeoffRequested(NavState nav_state, const PositionSetpo
   switch (taskFor(nav_state)) {
     case FlightTaskIndex::ManualStabilized:
     case FlightTaskIndex::ManualAltitude:
-    case FlightTaskIndex::ManualPosition: return sticks_.throttle > 0.3f;
+    case FlightTaskIndex::ManualPosition: return manualBase().sticks().throttle > 0.3f;
     case FlightTaskIndex::Offboard: {
       const TrajectorySetpoint& sp = offboard_.setpoint();
       return (std::isfinite(sp.position.z()) && sp.position.z() < state.position.z() - 0.2f) ||

@@ -4,15 +4,30 @@ namespace fullact {
 
 namespace {
 const Vec3 kNaN3(kNaN, kNaN, kNaN);
+const PositionSetpointTriplet kNoTriplet{};
 }  // namespace
 
 Result FlightTaskAuto::setParams(const AutoTaskParams& params) {
   Result r = params.validate();
   if (r) {
-    params_ = params;
+    yaw_rate_max_ = params.yaw_rate_max;
+    land_speed_ = params.land_speed;
+    land_alt1_ = params.land_alt1;
+    land_alt2_ = params.land_alt2;
     r = trajectory_.setParams(params.trajectory);
   }
   return r ? takeoff_.setParams(params.takeoff) : r;
+}
+
+AutoTaskParams FlightTaskAuto::params() const {
+  AutoTaskParams p;
+  p.trajectory = trajectory_.params();
+  p.yaw_rate_max = yaw_rate_max_;
+  p.land_speed = land_speed_;
+  p.land_alt1 = land_alt1_;
+  p.land_alt2 = land_alt2_;
+  p.takeoff = takeoff_.params();
+  return p;
 }
 
 void FlightTaskAuto::activate(const FlightTaskState& state) {
@@ -22,20 +37,19 @@ void FlightTaskAuto::activate(const FlightTaskState& state) {
 }
 
 float FlightTaskAuto::landSpeed(float height) const {
-  const float fast = params_.trajectory.v_down;
-  const float slow = params_.land_speed;
-  if (!std::isfinite(height) || height <= params_.land_alt2) {
+  const float fast = trajectory_.params().v_down;
+  const float slow = land_speed_;
+  if (!std::isfinite(height) || height <= land_alt2_) {
     return slow;
   }
-  if (height >= params_.land_alt1) {
+  if (height >= land_alt1_) {
     return fast;
   }
-  const float span = params_.land_alt1 - params_.land_alt2;
-  return slow + (fast - slow) * (height - params_.land_alt2) / span;
+  const float span = land_alt1_ - land_alt2_;
+  return slow + (fast - slow) * (height - land_alt2_) / span;
 }
 
-void FlightTaskAuto::startTarget(const FlightTaskState& state) {
-  const PositionSetpoint& cur = triplet_.current;
+void FlightTaskAuto::startTarget(const PositionSetpoint& cur, const FlightTaskState& state) {
   descending_ = false;
   yaw_target_ = cur.yaw;
   if (cur.type == SetpointType::Takeoff) {
@@ -54,7 +68,7 @@ void FlightTaskAuto::startTarget(const FlightTaskState& state) {
 void FlightTaskAuto::turnYaw(float dt, TrajectorySetpoint& sp) {
   float rate = 0.f;
   if (std::isfinite(yaw_target_) && dt > 0.f) {
-    const float max_step = params_.yaw_rate_max * dt;
+    const float max_step = yaw_rate_max_ * dt;
     const float step = clampf(wrapPi(yaw_target_ - yaw_sp_), -max_step, max_step);
     yaw_sp_ = wrapPi(yaw_sp_ + step);
     rate = step / dt;
@@ -65,12 +79,13 @@ void FlightTaskAuto::turnYaw(float dt, TrajectorySetpoint& sp) {
 
 TrajectorySetpoint FlightTaskAuto::update(float dt, const FlightTaskState& state) {
   TrajectorySetpoint sp;
-  if (!target_seen_ || triplet_.id != target_id_) {
-    target_id_ = triplet_.id;
+  const PositionSetpointTriplet& triplet = triplet_ != nullptr ? *triplet_ : kNoTriplet;
+  if (!target_seen_ || triplet.id != target_id_) {
+    target_id_ = triplet.id;
     target_seen_ = true;
-    startTarget(state);
+    startTarget(triplet.current, state);
   }
-  const PositionSetpoint& cur = triplet_.current;
+  const PositionSetpoint& cur = triplet.current;
   const SetpointType type = cur.valid ? cur.type : SetpointType::Loiter;
   if (type == SetpointType::Takeoff && takeoff_.active()) {
     sp = takeoff_.update(dt, state.position);
@@ -92,10 +107,10 @@ TrajectorySetpoint FlightTaskAuto::update(float dt, const FlightTaskState& state
                         Vec3(m.v.x(), m.v.y(), state.velocity.z()), Vec3(m.a.x(), m.a.y(), 0.f));
     }
   } else {
-    const bool through = type == SetpointType::Position && triplet_.next.valid;
+    const bool through = type == SetpointType::Position && triplet.next.valid;
     const float radius = std::isfinite(cur.acceptance_radius) ? cur.acceptance_radius : 0.f;
     const Motion3D& m =
-        trajectory_.update(dt, target_, through ? triplet_.next.position : kNaN3, radius);
+        trajectory_.update(dt, target_, through ? triplet.next.position : kNaN3, radius);
     sp.position = m.x;
     sp.velocity = m.v;
     sp.acceleration = m.a;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
+#include <random>
 
 #include "fullact/flight_tasks/FlightModeManager.hpp"
 
@@ -306,4 +308,136 @@ TEST(FlightTasks, ParametersAreCheckedAndRead) {
   EXPECT_FLOAT_EQ(m.params().manual.yaw_rate_max, deg2rad(90.f));
   EXPECT_FLOAT_EQ(m.params().autos.yaw_rate_max, deg2rad(30.f));
   EXPECT_FLOAT_EQ(m.params().autos.takeoff.braking_acc, store.getFloat(ParamId::MPC_ACC_UP_MAX));
+}
+
+namespace {
+
+bool sameSetpoint(const TrajectorySetpoint& a, const TrajectorySetpoint& b) {
+  auto same = [](float x, float y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
+  for (int i = 0; i < 3; ++i) {
+    if (!same(a.position(i), b.position(i)) || !same(a.velocity(i), b.velocity(i)) ||
+        !same(a.acceleration(i), b.acceleration(i))) {
+      return false;
+    }
+  }
+  return same(a.yaw, b.yaw) && same(a.yawspeed, b.yawspeed);
+}
+
+}  // namespace
+
+// The manager keeps the three manual tasks in one storage. Through random mode changes (the manual
+// modes, Hold and Offboard between them), random sticks and parameters pushed in between, each
+// update equals, bit for bit, that of a task of its own that was given every parameter push and
+// every stick input and was activated when the manager's was; params() stays the pushed set.
+TEST(FlightTasks, ManualTasksInOneStorageActLikeTasksOfTheirOwn) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(-1.f, 1.f);
+  const NavState modes[] = {NavState::Stabilized, NavState::Altctl,     NavState::Posctl,
+                            NavState::Manual,     NavState::AutoLoiter, NavState::Offboard};
+  FlightModeManager m;
+  FlightTaskManualStabilized stabilized;
+  FlightTaskManualAltitude altitude;
+  FlightTaskManualPosition position;
+  FlightTasksParams p;
+  PositionSetpointTriplet none;
+  FlightTaskState s = at(Vec3(0.f, 0.f, -5.f), Vec3::Zero(), 0.3f);
+  NavState mode = NavState::Posctl;
+  FlightTaskIndex active = FlightTaskIndex::None;
+  for (int k = 0; k < 6000; ++k) {
+    if (k % 97 == 0) {  // a new parameter set
+      p.manual.vel_manual = 6.f + 4.f * U(rng);
+      p.manual.tilt_max = deg2rad(30.f + 10.f * U(rng));
+      p.manual.yaw_rate_max = deg2rad(100.f + 50.f * U(rng));
+      p.manual.vel_up = 2.f + U(rng);
+      ASSERT_TRUE(m.setParams(p));
+      for (FlightTaskManualBase* t :
+           std::initializer_list<FlightTaskManualBase*>{&stabilized, &altitude, &position}) {
+        ASSERT_TRUE(t->setParams(p.manual));
+      }
+    }
+    if (k % 13 == 0) {
+      const ManualControlSetpoint st = sticks(U(rng), U(rng), U(rng), U(rng));
+      m.setManualControl(st);
+      stabilized.setSticks(st);
+      altitude.setSticks(st);
+      position.setSticks(st);
+    }
+    if (k % 151 == 0) {
+      mode = modes[static_cast<size_t>(rng() % 6)];
+    }
+    const TrajectorySetpoint got = m.update(kDt, mode, none, s);
+    const FlightTaskIndex task = taskFor(mode);
+    const bool start = task != active;
+    active = task;
+    TrajectorySetpoint want = got;
+    switch (task) {
+      case FlightTaskIndex::ManualStabilized:
+        if (start) stabilized.activate(s);
+        want = stabilized.update(kDt, s);
+        break;
+      case FlightTaskIndex::ManualAltitude:
+        if (start) altitude.activate(s);
+        want = altitude.update(kDt, s);
+        break;
+      case FlightTaskIndex::ManualPosition:
+        if (start) position.activate(s);
+        want = position.update(kDt, s);
+        break;
+      default: break;  // (the other tasks are not in the shared storage)
+    }
+    ASSERT_TRUE(sameSetpoint(got, want)) << "step " << k << " mode " << static_cast<int>(mode);
+    ASSERT_EQ(m.params().manual.vel_manual, p.manual.vel_manual);
+    ASSERT_EQ(m.params().manual.tilt_max, p.manual.tilt_max);
+    // The vehicle follows roughly (only its state matters, not its realism).
+    if (std::isfinite(got.velocity.x())) s.velocity = got.velocity;
+    s.position += kDt * Vec3(std::isfinite(s.velocity.x()) ? s.velocity.x() : 0.f,
+                             std::isfinite(s.velocity.y()) ? s.velocity.y() : 0.f, 0.f);
+    s.yaw = std::isfinite(got.yaw) ? got.yaw : s.yaw;
+  }
+}
+
+// The auto task's parameters read back as they were set (held by its trajectory, its takeoff and
+// itself), and a triplet is read when update() runs (the task keeps a reference, no copy).
+TEST(FlightTasks, AutoTaskParametersReadBackAndTheTripletIsReadAtUpdate) {
+  FlightTaskAuto task;
+  AutoTaskParams p;
+  p.trajectory.cruise_xy = 7.f;
+  p.trajectory.jerk = 6.f;
+  p.yaw_rate_max = deg2rad(45.f);
+  p.land_speed = 0.5f;
+  p.land_alt1 = 8.f;
+  p.land_alt2 = 3.f;
+  p.takeoff.speed = 2.f;
+  p.takeoff.altitude = 4.f;
+  ASSERT_TRUE(task.setParams(p));
+  const AutoTaskParams q = task.params();
+  EXPECT_EQ(q.trajectory.cruise_xy, 7.f);
+  EXPECT_EQ(q.trajectory.jerk, 6.f);
+  EXPECT_EQ(q.trajectory.v_down, p.trajectory.v_down);
+  EXPECT_EQ(q.yaw_rate_max, deg2rad(45.f));
+  EXPECT_EQ(q.land_speed, 0.5f);
+  EXPECT_EQ(q.land_alt1, 8.f);
+  EXPECT_EQ(q.land_alt2, 3.f);
+  EXPECT_EQ(q.takeoff.speed, 2.f);
+  EXPECT_EQ(q.takeoff.altitude, 4.f);
+  AutoTaskParams bad = p;
+  bad.land_alt2 = 9.f;  // above ALT1: refused, the previous set kept
+  EXPECT_FALSE(task.setParams(bad));
+  EXPECT_EQ(task.params().land_alt2, 3.f);
+  // Landing speed by hand from the set: ALT2 and below the land speed, ALT1 and above v_down.
+  EXPECT_FLOAT_EQ(task.landSpeed(2.f), 0.5f);
+  EXPECT_FLOAT_EQ(task.landSpeed(9.f), p.trajectory.v_down);
+  EXPECT_FLOAT_EQ(task.landSpeed(5.5f), 0.5f + (p.trajectory.v_down - 0.5f) * 0.5f);
+
+  // Without a triplet: no target, the task stops where it is (at rest).
+  const FlightTaskState s = at(Vec3(1.f, 2.f, -5.f));
+  task.activate(s);
+  TrajectorySetpoint sp = task.update(kDt, s);
+  EXPECT_TRUE(sp.position.isApprox(s.position));
+  PositionSetpointTriplet t;
+  task.setTriplet(t);
+  t.id = 1;  // changed after setTriplet: the update sees the new target
+  t.current = PositionSetpoint{true, SetpointType::Position, Vec3(10.f, 2.f, -5.f), 0.f, 1.f};
+  for (int k = 0; k < 50; ++k) sp = task.update(kDt, s);
+  EXPECT_GT(sp.velocity.x(), 0.1f);
 }

@@ -1,5 +1,7 @@
-// Flight mode manager (PX4 flight_mode_manager): one instance of each flight task, the one that
-// matches the navigation state runs, activated from the vehicle's state when it takes over.
+// Flight mode manager (PX4 flight_mode_manager): the flight tasks, the one that matches the
+// navigation state runs, activated from the vehicle's state when it takes over. The three manual
+// tasks share one storage (their activation resets all their state; the parameters and sticks are
+// carried over), the auto and offboard tasks have their own (they keep state while inactive).
 //
 //   MANUAL, STABILIZED  FlightTaskManualStabilized
 //   ALTCTL              FlightTaskManualAltitude
@@ -12,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <variant>
 
 #include "fullact/flight_tasks/FlightTaskAuto.hpp"
 #include "fullact/flight_tasks/FlightTaskManual.hpp"
@@ -49,7 +52,8 @@ class FlightTaskOffboard {
 class FlightModeManager {
  public:
   Result setParams(const FlightTasksParams& params);  // refused: previous ones kept
-  const FlightTasksParams& params() const { return params_; }
+  // As the tasks hold them (kept there only).
+  FlightTasksParams params() const { return {manualBase().params(), auto_.params()}; }
 
   void setManualControl(const ManualControlSetpoint& sticks);
   void setOffboardSetpoint(const TrajectorySetpoint& setpoint) { offboard_.setSetpoint(setpoint); }
@@ -73,13 +77,17 @@ class FlightModeManager {
   const FlightTaskAuto& autoTask() const { return auto_; }
 
  private:
-  FlightTasksParams params_{};
-  FlightTaskManualStabilized stabilized_{};
-  FlightTaskManualAltitude altitude_{};
-  FlightTaskManualPosition position_{};
+  // The manual task held now (its parameters and sticks are those of every manual task).
+  FlightTaskManualBase& manualBase();
+  const FlightTaskManualBase& manualBase() const;
+  // Runs manual task Task, made the held one (with the parameters and sticks) when it starts.
+  template <typename Task>
+  TrajectorySetpoint runManual(bool start, float dt, const FlightTaskState& state);
+
+  std::variant<FlightTaskManualStabilized, FlightTaskManualAltitude, FlightTaskManualPosition>
+      manual_{};
   FlightTaskAuto auto_{};
   FlightTaskOffboard offboard_{};
-  ManualControlSetpoint sticks_{};
   TrajectorySetpoint raw_{};
   bool raw_valid_{false};
   FlightTaskIndex active_{FlightTaskIndex::None};

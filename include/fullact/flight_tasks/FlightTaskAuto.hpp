@@ -21,8 +21,11 @@ namespace fullact {
 class FlightTaskAuto {
  public:
   Result setParams(const AutoTaskParams& params);
-  const AutoTaskParams& params() const { return params_; }
-  void setTriplet(const PositionSetpointTriplet& triplet) { triplet_ = triplet; }
+  AutoTaskParams params() const;
+  // The targets the next update() flies, read there (not copied: the triplet must live until then;
+  // the flight mode manager passes the navigator's). Without one, no target.
+  void setTriplet(const PositionSetpointTriplet& triplet) { triplet_ = &triplet; }
+  void setTriplet(const PositionSetpointTriplet&& triplet) = delete;
   // Starts the trajectory from the vehicle's state.
   void activate(const FlightTaskState& state);
   TrajectorySetpoint update(float dt, const FlightTaskState& state);
@@ -32,11 +35,15 @@ class FlightTaskAuto {
   float landSpeed(float height) const;
 
  private:
-  void startTarget(const FlightTaskState& state);
+  void startTarget(const PositionSetpoint& cur, const FlightTaskState& state);
   void turnYaw(float dt, TrajectorySetpoint& sp);
 
-  AutoTaskParams params_{};
-  PositionSetpointTriplet triplet_{};
+  // The parameters trajectory_ and takeoff_ do not hold (params() puts them together).
+  float yaw_rate_max_{AutoTaskParams{}.yaw_rate_max};
+  float land_speed_{AutoTaskParams{}.land_speed};
+  float land_alt1_{AutoTaskParams{}.land_alt1};
+  float land_alt2_{AutoTaskParams{}.land_alt2};
+  const PositionSetpointTriplet* triplet_{nullptr};
   PositionSmoothing trajectory_{};
   Takeoff takeoff_{};
   uint32_t target_id_{0};

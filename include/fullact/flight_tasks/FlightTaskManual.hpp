@@ -14,7 +14,9 @@ namespace fullact {
 class FlightTaskManualBase {
  public:
   Result setParams(const ManualTaskParams& params);
+  const ManualTaskParams& params() const { return params_; }
   void setSticks(const ManualControlSetpoint& sticks) { sticks_ = sticks; }
+  const ManualControlSetpoint& sticks() const { return sticks_; }
 
  protected:
   ManualTaskParams params_{};
