@@ -220,15 +220,21 @@ ControlAllocation::Rotors ControlAllocation::allocateSequentialDesaturation(cons
 }
 
 ControlAllocation::Rotors ControlAllocation::allocatePrioritized(const Wrench& d, int& iterations,
-                                                                 AllocationStatus& status) {
+                                                                 AllocationStatus& status,
+                                                                 Wrench& achieved,
+                                                                 bool& have_achieved) {
   const int n = eff_->rotorCount();
   const auto& B = eff_->matrix();
   const Rotors& lo = eff_->uMin();
   const Rotors& hi = eff_->uMax();
   const Rotors u_pinv = eff_->pseudoInverseTimes(d);
   iterations = 0;
-  if (inBounds(u_pinv, 0.f) && (eff_->wrenchOf(u_pinv) - d).cwiseAbs().maxCoeff() < 1e-6f) {
-    return u_pinv;
+  if (inBounds(u_pinv, 0.f)) {
+    achieved = eff_->wrenchOf(u_pinv);  // (the output's wrench too: computed once)
+    if ((achieved - d).cwiseAbs().maxCoeff() < 1e-6f) {
+      have_achieved = true;
+      return u_pinv;
+    }
   }
 
   const int prio = static_cast<int>(priority_);
@@ -329,17 +335,21 @@ AllocationOutput ControlAllocation::allocate(const Vec3& torque_sp, const Vec3& 
     }
   }
   Rotors u;
+  Wrench achieved;
+  bool have_achieved = false;
   switch (method_) {
     case AllocationMethod::PseudoInverseClip: u = allocatePseudoInverseClip(d); break;
     case AllocationMethod::SequentialDesaturation: u = allocateSequentialDesaturation(d); break;
     case AllocationMethod::Prioritized:
-    default: u = allocatePrioritized(d, out.iterations, out.status); break;
+    default: u = allocatePrioritized(d, out.iterations, out.status, achieved, have_achieved); break;
   }
   const int n = eff_->rotorCount();
   for (int i = n; i < kMaxRotors; ++i) {
     u(i) = 0.f;
   }
-  const Wrench achieved = eff_->wrenchOf(u);
+  if (!have_achieved) {
+    achieved = eff_->wrenchOf(u);
+  }
   out.count = n;
   Eigen::Map<Rotors>(out.u.data()) = u;
   out.torque_achieved = achieved.head<3>();

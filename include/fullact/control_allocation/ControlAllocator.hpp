@@ -135,7 +135,10 @@ class ControlAllocation {
   using Rotors = Effectiveness::RotorVector;
   Rotors allocatePseudoInverseClip(const Wrench& d) const;
   Rotors allocateSequentialDesaturation(const Wrench& d) const;
-  Rotors allocatePrioritized(const Wrench& d, int& iterations, AllocationStatus& status);
+  // `achieved` gets the commands' wrench when the call computed it (the pseudo-inverse fits), else
+  // is left alone.
+  Rotors allocatePrioritized(const Wrench& d, int& iterations, AllocationStatus& status,
+                             Wrench& achieved, bool& have_achieved);
   bool inBounds(const Rotors& u, float tol) const;
 
   const Effectiveness* eff_{nullptr};
