@@ -75,9 +75,8 @@ Result FlightController::applyParameters() {
   readParams(params_, c);
   Result r = c.validate();
   if (r) {
-    controller_params_ = c.controller;
     ca_priority_ = c.allocation.priority;
-    const FlightControllerParams& fc = c.controller;
+    const FlightControllerParams& fc = controller_params_ = c.controller;
     keepFirst(r, pos_loop_.setRate(fc.pos_loop_hz));
     keepFirst(r, att_loop_.setRate(fc.att_loop_hz));
     keepFirst(r, rate_loop_.setRate(fc.rate_loop_hz));
