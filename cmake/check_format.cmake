@@ -9,19 +9,31 @@ file(GLOB_RECURSE files
   ${SOURCE_DIR}/src/*.cpp ${SOURCE_DIR}/src/*.hpp ${SOURCE_DIR}/include/*.hpp
   ${SOURCE_DIR}/boards/*.cpp ${SOURCE_DIR}/boards/*.hpp
   ${SOURCE_DIR}/test/*.cpp ${SOURCE_DIR}/test/*.hpp)
+# One clang-format process for all files: started once per file the check took about 30 s of CPU
+# (mostly process start-up), in one process under 2 s. --dry-run -Werror goes on past the first file
+# that differs and names each one in its diagnostics.
 set(bad "")
-foreach(f ${files})
-  if(FIX)
-    execute_process(COMMAND ${CLANG_FORMAT} -i ${f} RESULT_VARIABLE rc)
-  else()
-    execute_process(COMMAND ${CLANG_FORMAT} --dry-run -Werror ${f}
-                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-  endif()
+if(FIX)
+  execute_process(COMMAND ${CLANG_FORMAT} -i ${files} RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
-    file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
-    list(APPEND bad ${rel})
+    message(FATAL_ERROR "format: clang-format -i failed")
   endif()
-endforeach()
+else()
+  execute_process(COMMAND ${CLANG_FORMAT} --dry-run -Werror ${files}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(REGEX MATCHALL "[^\n]+:[0-9]+:[0-9]+: error: code should be clang-formatted" hits "${err}")
+    foreach(hit ${hits})
+      string(REGEX REPLACE ":[0-9]+:[0-9]+: error: .*" "" f "${hit}")
+      file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+      list(APPEND bad ${rel})
+    endforeach()
+    list(REMOVE_DUPLICATES bad)
+    if(NOT bad)
+      message(FATAL_ERROR "format: clang-format failed:\n${err}")
+    endif()
+  endif()
+endif()
 list(LENGTH files n)
 if(bad)
   list(JOIN bad "\n  " listing)
