@@ -78,6 +78,32 @@ if(FULLACT_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
+# ---- unity builds ---------------------------------------------------------------------------------
+# The checked copy (test/CMakeLists.txt) and the sanitizer build (`make test-asan`, which configures
+# with -DCMAKE_UNITY_BUILD=ON) compile several sources as one translation unit, which saves the
+# headers' and Eigen's instantiations per file; the release build and the firmware image compile
+# each file alone, so each file still builds by itself and benchmarks measure the ordinary build.
+# Files whose file-local names (anonymous namespace) meet another file's in one unity file are
+# compiled alone, for the targets where they meet:
+function(fullact_unity_alone)
+  cmake_parse_arguments(U "" "" "TARGETS;SOURCES" ${ARGN})
+  list(TRANSFORM U_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+  foreach(t ${U_TARGETS})
+    if(TARGET ${t})
+      set_source_files_properties(${U_SOURCES} TARGET_DIRECTORY ${t}
+                                  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
+endfunction()
+fullact_unity_alone(TARGETS fullact_checked
+                    SOURCES src/navigator/Navigator.cpp src/rate_control/RateControl.cpp)
+fullact_unity_alone(TARGETS fullact_control_allocation fullact_checked
+                    SOURCES src/control_allocation/ZeroTorqueThrust.cpp)
+fullact_unity_alone(TARGETS fullact_eval_core SOURCES boards/eval/ops_allocation.cpp)
+fullact_unity_alone(TARGETS fullact_sim SOURCES boards/sitl/model/Simulator.cpp)
+fullact_unity_alone(TARGETS test_sitl_scenario SOURCES test/boards/sitl/scenario/test_schema.cpp)
+fullact_unity_alone(TARGETS test_sitl_scenarios SOURCES test/boards/sitl/runner/test_run_outcomes.cpp)
+
 # ---- install and package export ---------------------------------------------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -10,12 +10,20 @@ JOBS      ?= 2
 BUILD     ?= build/release
 ASAN      ?= build/asan
 # The sanitizer build optimizes less and keeps only line tables: about a third less compile time,
-# and the reports still name file and line.
+# and the reports still name file and line. It also compiles as a unity build (CMakeLists.txt, "unity
+# builds"), about a third less compile time again.
 ASAN_OPT  ?= -O1 -gline-tables-only -DNDEBUG
 CMAKE_GEN ?= -G "Unix Makefiles"
+# `make test` builds its three trees (release, firmware image, sanitizer) side by side under one job
+# server, $(JOBS) jobs in all, so a core one tree leaves idle (its configure step, its last links)
+# works on another; then it runs the two ctest suites one after the other. cmake --build joins the
+# job server when it is given no -j, which Unix Makefiles can do (not Ninja: other generators build
+# the trees one after the other, each with -j$(JOBS)).
+BUILD_J   ?= -j$(JOBS)
+SHARE_JOBS = $(findstring Unix Makefiles,$(CMAKE_GEN))
 
 .PHONY: all deps configure build test test-release test-asan fuzz bench sitl eval docs format clean \
-        firmware firmware-build firmware-bench
+        firmware firmware-build firmware-bench asan-build test-builds
 
 all: build
 
@@ -28,22 +36,35 @@ $(BUILD)/CMakeCache.txt:
 configure: deps $(BUILD)/CMakeCache.txt
 
 build: configure
-	@cmake --build $(BUILD) -j$(JOBS)
+	+@cmake --build $(BUILD) $(BUILD_J)
 
+RELEASE_CTEST = cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 test-release: build firmware-build
-	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@$(RELEASE_CTEST)
 
 $(ASAN)/CMakeCache.txt:
 	@CC=clang CXX=clang++ cmake -S . -B $(ASAN) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" \
-	  -DFULLACT_SANITIZE=ON -DFULLACT_BUILD_BENCH=OFF >/dev/null
+	  -DFULLACT_SANITIZE=ON -DFULLACT_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON >/dev/null
 
-test-asan: deps $(ASAN)/CMakeCache.txt
-	@cmake --build $(ASAN) -j$(JOBS)
-	@cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+asan-build: deps $(ASAN)/CMakeCache.txt
+	+@cmake --build $(ASAN) $(BUILD_J)
+
+ASAN_CTEST = cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -LE no_sanitize
+test-asan: asan-build
+	@$(ASAN_CTEST)
 
+test-builds: build firmware-build asan-build
+
+ifneq ($(SHARE_JOBS),)
+test: deps
+	+@$(MAKE) -j$(JOBS) BUILD_J= test-builds
+	@$(RELEASE_CTEST)
+	@$(ASAN_CTEST)
+else
 test: test-release test-asan
+endif
 
 # The firmware image (Cortex-M4F, QEMU mps2-an386): its own cross build dir.
 FIRMWARE ?= build/firmware
@@ -55,7 +76,7 @@ $(FIRMWARE)/CMakeCache.txt:
 	  -DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/cmake/toolchain-arm-none-eabi.cmake >/dev/null
 
 firmware-build: deps $(FIRMWARE)/CMakeCache.txt
-	@cmake --build $(FIRMWARE) -j$(JOBS)
+	+@cmake --build $(FIRMWARE) $(BUILD_J)
 
 firmware: firmware-build
 	@$(QEMU_RUN) -semihosting-config enable=on,target=native,arg=bench -kernel $(FW_IMAGE)
@@ -67,8 +88,7 @@ firmware-bench: firmware-build build
 	@python3 boards/qemu/mps2-an386/firmware_bench.py $(FW_IMAGE) \
 	  $(FIRMWARE)/boards/qemu/mps2-an386/fullact_firmware.map out/firmware/flight.rep
 FUZZ_SECONDS ?= 600
-fuzz: deps $(ASAN)/CMakeCache.txt
-	@cmake --build $(ASAN) -j$(JOBS)
+fuzz: asan-build
 	@cd $(ASAN) && FULLACT_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --output-on-failure -j$(JOBS) -L '^fuzz$$' \
 	  --timeout $$(( $(FUZZ_SECONDS) + 300 ))
 

@@ -1,6 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The compile options every test file gets (fullact_add_test), and the precompiled header they
+# share: GoogleTest, Eigen's Geometry (through the library's common maths) and the standard headers
+# the tests use are about 3 s of front end per test file, parsed once here instead. One PCH serves
+# every test of the build (REUSE_FROM), so its flags must be the tests' flags; the checked copy's
+# tests (force-included heap guard, -mfma) keep their own front end.
+function(fullact_test_options target)
+  target_link_libraries(${target} PRIVATE GTest::gtest)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test)
+  # A test's own code is parsing-bound (GoogleTest, Eigen) and fast enough at -O1; the library it
+  # tests keeps the build's -O3. About a quarter less compile time per test file.
+  target_compile_options(${target} PRIVATE ${FULLACT_WARNINGS} $<$<CONFIG:Release>:-O1>)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # GoogleTest's TYPED_TEST_SUITE(Name, Types) leaves its variadic argument empty.
+    target_compile_options(${target} PRIVATE -Wno-gnu-zero-variadic-macro-arguments)
+  endif()
+  target_compile_definitions(${target} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_library(fullact_test_pch OBJECT support/test_pch.cpp)
+target_link_libraries(fullact_test_pch PRIVATE fullact_common)
+fullact_test_options(fullact_test_pch)
+target_precompile_headers(fullact_test_pch PRIVATE
+  <gtest/gtest.h> <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <fstream>
+  <limits> <random> <sstream> <string> <vector> "${PROJECT_SOURCE_DIR}/include/fullact/common/math.hpp")
+
 # fullact_add_test(<name> SOURCES ... [MODULES ...] [LIBRARY <target>] [LIBS ...] [LABELS ...]): one
 # gtest executable, its tests registered with ctest individually so failures name the case. A
 # module's test links only that module (MODULES), so it also proves the module builds with its
@@ -16,15 +41,11 @@ function(fullact_add_test name)
     set(modules ${T_LIBRARY})
   endif()
   target_link_libraries(${name} PRIVATE ${modules} GTest::gtest GTest::gtest_main ${T_LIBS})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test)
-  # A test's own code is parsing-bound (GoogleTest, Eigen) and fast enough at -O1; the library it
-  # tests keeps the build's -O3. About a quarter less compile time per test file.
-  target_compile_options(${name} PRIVATE ${FULLACT_WARNINGS} $<$<CONFIG:Release>:-O1>)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    # GoogleTest's TYPED_TEST_SUITE(Name, Types) leaves its variadic argument empty.
-    target_compile_options(${name} PRIVATE -Wno-gnu-zero-variadic-macro-arguments)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  fullact_test_options(${name})
+  if(NOT T_LIBRARY STREQUAL "fullact_checked")
+    target_precompile_headers(${name} REUSE_FROM fullact_test_pch)
   endif()
-  target_compile_definitions(${name} PRIVATE FULLACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Discovered when ctest runs, not at link time: a build never runs a test binary.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${T_LABELS}")
@@ -63,6 +84,11 @@ if(NOT FULLACT_SANITIZE)
     target_compile_definitions(fullact_checked PUBLIC ${board_param_defs})
   endif()
   target_include_directories(fullact_checked PUBLIC ${board_param_dirs})
+  # Compiled as unity batches (several sources in one translation unit): at -O3 with -mfma the
+  # copy spent most of its time instantiating and optimizing the same Eigen code once per file, and
+  # batches of 8 take about 100 s of CPU instead of 260. (Files that cannot share a batch: the end of
+  # the top-level CMakeLists.txt.)
+  set_target_properties(fullact_checked PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endif()
 
 add_subdirectory(lateral_limit)
@@ -100,7 +126,13 @@ add_test(NAME install_downstream_find_package
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/downstream
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_downstream
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_downstream.cmake)
-set_tests_properties(install_downstream_find_package PROPERTIES LABELS "install;no_sanitize" TIMEOUT 300)
+set_tests_properties(install_downstream_find_package PROPERTIES LABELS "install;no_sanitize" TIMEOUT 300
+                     COST 50)
+
+# COST (here and at the node, plot and fuzz tests): ctest -j starts the tests of highest cost first,
+# and a fresh clone has no timing history, so without it the longest tests and the ones that wait
+# (npm's downloads, the paced MAVLink session) would start last, in the order they are declared, and
+# finish the run on one core.
 
 # Every C++ file follows .clang-format (`make format` applies it). Once: the sanitizer build would
 # only run clang-format again.

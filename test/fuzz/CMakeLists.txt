@@ -68,7 +68,7 @@ function(fullact_add_fuzzer name)
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${name}> -DWORK=${work}
                    "-DINPUTS=${inputs}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(fuzz_smoke_${name} PROPERTIES LABELS "fuzz")
+  set_tests_properties(fuzz_smoke_${name} PROPERTIES LABELS "fuzz" COST 60)
 endfunction()
 
 fullact_add_fuzzer(scenario SOURCE fuzz_scenario.cpp LIBS fullact_sitl_runner

@@ -19,8 +19,9 @@ if(FULLACT_NODE AND FULLACT_NPM)
   add_test(NAME mavlink_npm_install
     COMMAND ${FULLACT_NPM} install --no-audit --no-fund --no-package-lock --loglevel=error
     WORKING_DIRECTORY ${mavlink_node_dir})
+  # (COST: started first, see test/CMakeLists.txt, "COST".)
   set_tests_properties(mavlink_npm_install PROPERTIES FIXTURES_SETUP mavlink_node
-    LABELS "node;mavlink" TIMEOUT 600)
+    LABELS "node;mavlink" TIMEOUT 600 COST 100)
   add_test(NAME mavlink_layout_vs_mappings
     COMMAND ${FULLACT_NODE} --test layout.test.js
     WORKING_DIRECTORY ${mavlink_node_dir})
@@ -34,7 +35,7 @@ if(FULLACT_NODE AND FULLACT_NPM)
               session.test.js
       WORKING_DIRECTORY ${mavlink_node_dir})
     set_tests_properties(mavlink_sitl_session PROPERTIES FIXTURES_REQUIRED mavlink_node
-      LABELS "node;mavlink;sitl" TIMEOUT 120
+      LABELS "node;mavlink;sitl" TIMEOUT 120 COST 90
       ENVIRONMENT "FULLACT_SITL=$<TARGET_FILE:fullact_sitl>;FULLACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 else()

@@ -14,8 +14,9 @@ if(FULLACT_NODE AND FULLACT_NPM)
   add_test(NAME sitl_log_npm_install
     COMMAND ${FULLACT_NPM} install --no-audit --no-fund --no-package-lock --loglevel=error
     WORKING_DIRECTORY ${ulog_node_dir})
+  # (COST: started first, see test/CMakeLists.txt, "COST".)
   set_tests_properties(sitl_log_npm_install PROPERTIES FIXTURES_SETUP sitl_ulog_node LABELS node
-    TIMEOUT 600)
+    TIMEOUT 600 COST 80)
 
   add_executable(test_sitl_log_node test_ulog_node.cpp)
   target_link_libraries(test_sitl_log_node PRIVATE fullact_sitl_log GTest::gtest GTest::gtest_main)
@@ -28,7 +29,7 @@ if(FULLACT_NODE AND FULLACT_NPM)
   endif()
   add_test(NAME sitl_log_ulog_foxglove COMMAND test_sitl_log_node)
   set_tests_properties(sitl_log_ulog_foxglove PROPERTIES FIXTURES_REQUIRED sitl_ulog_node
-    LABELS node)
+    LABELS node COST 40)
 else()
   message(STATUS "node/npm not found: the @foxglove/ulog cross-check of the SITL ULog is not built")
 endif()
@@ -52,7 +53,7 @@ if(FULLACT_SYSTEM_PYTHON AND fullact_have_mpl EQUAL 0)
     COMMAND ${FULLACT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_flight.py
             ${PROJECT_SOURCE_DIR}/boards/sitl/plot/plot_flight.py ${plot_work}/log.csv ${plot_work})
   set_tests_properties(sitl_plot_flight PROPERTIES FIXTURES_REQUIRED sitl_plot_log
-    LABELS "python;no_sanitize" TIMEOUT 300)
+    LABELS "python;no_sanitize" TIMEOUT 300 COST 70)
 else()
   message(STATUS "/usr/bin/python3 with numpy and matplotlib not found: plot script test not built")
 endif()
