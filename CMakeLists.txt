@@ -95,8 +95,6 @@ function(fullact_unity_alone)
     endif()
   endforeach()
 endfunction()
-fullact_unity_alone(TARGETS fullact_checked
-                    SOURCES src/navigator/Navigator.cpp src/rate_control/RateControl.cpp)
 fullact_unity_alone(TARGETS fullact_control_allocation fullact_checked
                     SOURCES src/control_allocation/ZeroTorqueThrust.cpp)
 fullact_unity_alone(TARGETS fullact_eval_core SOURCES boards/eval/ops_allocation.cpp)

@@ -11,8 +11,6 @@ bool manualMode(NavState s) {
          s == NavState::Posctl;
 }
 
-bool nonNegativeFinite(float v) { return v >= 0.f && std::isfinite(v); }
-
 }  // namespace
 
 const char* toString(FlightState s) {

@@ -3,7 +3,6 @@
 namespace fullact {
 
 namespace {
-const Vec3 kNaN3(kNaN, kNaN, kNaN);
 const PositionSetpointTriplet kNoTriplet{};
 }  // namespace
 
@@ -96,7 +95,7 @@ TrajectorySetpoint FlightTaskAuto::update(float dt, const FlightTaskState& state
   }
   if (type == SetpointType::Land) {
     const Vec3 approach(target_.x(), target_.y(), trajectory_.state().x.z());
-    const Motion3D& m = trajectory_.update(dt, approach, kNaN3, 0.f);
+    const Motion3D& m = trajectory_.update(dt, approach, nanVec3(), 0.f);
     descending_ = descending_ || trajectory_.atRest(approach);
     sp.position = Vec3(m.x.x(), m.x.y(), descending_ ? kNaN : m.x.z());
     sp.velocity = Vec3(m.v.x(), m.v.y(),
@@ -110,7 +109,7 @@ TrajectorySetpoint FlightTaskAuto::update(float dt, const FlightTaskState& state
     const bool through = type == SetpointType::Position && triplet.next.valid;
     const float radius = std::isfinite(cur.acceptance_radius) ? cur.acceptance_radius : 0.f;
     const Motion3D& m =
-        trajectory_.update(dt, target_, through ? triplet.next.position : kNaN3, radius);
+        trajectory_.update(dt, target_, through ? triplet.next.position : nanVec3(), radius);
     sp.position = m.x;
     sp.velocity = m.v;
     sp.acceleration = m.a;

@@ -2,11 +2,6 @@
 
 namespace fullact {
 
-namespace {
-bool nonNegativeFinite(float v) { return v >= 0.f && std::isfinite(v); }
-const Vec3 kNaN3(kNaN, kNaN, kNaN);
-}  // namespace
-
 Result NavigatorParams::validate() const {
   if (!positiveFinite(acceptance_radius) || !positiveFinite(altitude_radius)) {
     return Result::failure("NAV_ACC_RAD, NAV_MC_ALT_RAD: acceptance radii must be > 0");
@@ -88,7 +83,7 @@ void Navigator::activate(const NavigatorInput& in, NavState previous) {
         setCurrent(SetpointType::Loiter, p, reposition_yaw_, params_.acceptance_radius);
         reposition_pending_ = false;
       } else {
-        setCurrent(SetpointType::Loiter, kNaN3, kNaN, params_.acceptance_radius);
+        setCurrent(SetpointType::Loiter, nanVec3(), kNaN, params_.acceptance_radius);
       }
       break;
     case NavState::AutoTakeoff: {
@@ -96,7 +91,7 @@ void Navigator::activate(const NavigatorInput& in, NavState previous) {
       takeoff_altitude_cmd_ = kNaN;
       if (!in.landed && in.position.z() <= z + kTakeoffArrivalTolerance) {
         takeoff_complete_ = true;  // already that high: hold here
-        setCurrent(SetpointType::Loiter, kNaN3, kNaN, params_.acceptance_radius);
+        setCurrent(SetpointType::Loiter, nanVec3(), kNaN, params_.acceptance_radius);
       } else {
         setCurrent(SetpointType::Takeoff, Vec3(in.position.x(), in.position.y(), z), in.yaw,
                    params_.acceptance_radius);
@@ -110,7 +105,7 @@ void Navigator::activate(const NavigatorInput& in, NavState previous) {
       break;
     case NavState::AutoRtl:
       if (!in.home.valid) {
-        setCurrent(SetpointType::Land, kNaN3, kNaN, params_.acceptance_radius);
+        setCurrent(SetpointType::Land, nanVec3(), kNaN, params_.acceptance_radius);
         rtl_phase_ = RtlPhase::Land;
         break;
       }
@@ -149,7 +144,7 @@ void Navigator::activate(const NavigatorInput& in, NavState previous) {
 void Navigator::startItem(const NavigatorInput& in) {
   item_reached_ = false;
   if (!mission_.valid()) {
-    setCurrent(SetpointType::Loiter, kNaN3, kNaN, params_.acceptance_radius);
+    setCurrent(SetpointType::Loiter, nanVec3(), kNaN, params_.acceptance_radius);
     return;
   }
   if (finished_) {
@@ -195,7 +190,7 @@ void Navigator::finishMission() {
   if (last.command == NavCommand::Waypoint) {
     setCurrent(SetpointType::Loiter, last.position, last.yaw, radiusOf(last));
   } else {
-    setCurrent(SetpointType::Loiter, kNaN3, kNaN, params_.acceptance_radius);
+    setCurrent(SetpointType::Loiter, nanVec3(), kNaN, params_.acceptance_radius);
   }
 }
 

@@ -24,7 +24,6 @@ void setZeroIfNan(Vec3& v) {
     }
   }
 }
-bool nonNegative(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all(); }
 
 }  // namespace
 
@@ -67,10 +66,10 @@ Vec2 constrainXY(const Vec2& v0, const Vec2& v1, float max) {
 }  // namespace control_math
 
 Result PositionControlParams::validate() const {
-  if (!nonNegative(pos_p)) {
+  if (!nonNegativeFinite(pos_p)) {
     return Result::failure("MPC_XY_P, MPC_Z_P: position gains must be finite and >= 0");
   }
-  if (!nonNegative(vel_p) || !nonNegative(vel_i) || !nonNegative(vel_d)) {
+  if (!nonNegativeFinite(vel_p) || !nonNegativeFinite(vel_i) || !nonNegativeFinite(vel_d)) {
     return Result::failure("MPC_*_VEL_*_ACC: velocity gains must be finite and >= 0");
   }
   if (!(vel_p.x() > 0.f) || !(vel_p.y() > 0.f)) {

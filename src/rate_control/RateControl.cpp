@@ -3,20 +3,19 @@
 namespace fullact {
 
 namespace {
-bool nonNegative(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all(); }
 // Above this rate error the integrator gain fades to zero, so large transients (flips, gusts) do
 // not wind it up (PX4 uses the same 400 deg/s).
 constexpr float kIntegratorFadeRate = deg2rad(400.f);
 }  // namespace
 
 Result RateControlParams::validate() const {
-  if (!nonNegative(gain_p) || !nonNegative(gain_i) || !nonNegative(gain_d)) {
+  if (!nonNegativeFinite(gain_p) || !nonNegativeFinite(gain_i) || !nonNegativeFinite(gain_d)) {
     return Result::failure("MC_*RATE_P/I/D, MC_*RATE_K: rate gains must be finite and >= 0");
   }
-  if (!nonNegative(int_lim)) {
+  if (!nonNegativeFinite(int_lim)) {
     return Result::failure("MC_*_INT_LIM: integrator limits must be finite and >= 0");
   }
-  if (!nonNegative(gain_ff)) {
+  if (!nonNegativeFinite(gain_ff)) {
     return Result::failure("MC_*RATE_FF: feed-forward gains must be finite and >= 0");
   }
   return Result::success();

@@ -30,6 +30,11 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 inline bool isFinite(float v) { return std::isfinite(v); }
 // What a parameter that must be a positive amount is checked with (NaN and infinity refused).
 inline bool positiveFinite(float v) { return v > 0.f && std::isfinite(v); }
+// What a parameter that may be zero is checked with; a vector (gains) on every component.
+inline bool nonNegativeFinite(float v) { return v >= 0.f && std::isfinite(v); }
+inline bool nonNegativeFinite(const Vec3& v) { return v.allFinite() && (v.array() >= 0.f).all(); }
+// A vector of kNaN: no axis controlled, or nothing known.
+inline Vec3 nanVec3() { return Vec3::Constant(kNaN); }
 
 // std::fmax and std::fmin, inline: the same answers (a NaN argument gives the other one), without
 // the library call that newlib makes of them on the Cortex-M4F (about 30 instructions, most of them
