@@ -13,6 +13,7 @@
 #include <string>
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
+#include "support/lateral_table.hpp"
 
 using namespace fullact;
 
@@ -80,17 +81,9 @@ struct RefGuard {
 
 // A table with the shape of a tilted hexarotor's: a few lobes in direction, largest at mid thrust.
 LateralThrustLimit lobedTable() {
-  LateralThrustLimit::Table t{};
-  for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
-    const float dir = 2.f * kPi * static_cast<float>(i) / LateralThrustLimit::kDirections;
-    for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
-      const float n = static_cast<float>(j) / (LateralThrustLimit::kNormalLevels - 1);
-      t[i][j] = std::fmax((0.2f + 0.06f * std::cos(3.f * dir)) * 4.f * n * (1.f - n), 0.f);
-    }
-  }
-  LateralThrustLimit l;
-  EXPECT_TRUE(l.setTable(t).ok);
-  return l;
+  return test::tableFrom([](float dir, float n) {
+    return std::fmax((0.2f + 0.06f * std::cos(3.f * dir)) * 4.f * n * (1.f - n), 0.f);
+  });
 }
 
 }  // namespace

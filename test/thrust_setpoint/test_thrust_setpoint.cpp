@@ -4,6 +4,7 @@
 
 #include "fullact/attitude_setpoint/AttitudeSetpointGenerator.hpp"
 #include "fullact/thrust_setpoint/ThrustSetpointGenerator.hpp"
+#include "support/lateral_table.hpp"
 #include "support/random.hpp"
 
 using namespace fullact;
@@ -33,17 +34,9 @@ void expectVecNear(const Vec3& a, const Vec3& b, float tol) {
 
 // A limit that changes with direction (three lobes, like a tilted hexarotor) and normal thrust.
 LateralThrustLimit lobedTable() {
-  LateralThrustLimit::Table t{};
-  for (int i = 0; i < LateralThrustLimit::kDirections; ++i) {
-    const float dir = 2.f * kPi * static_cast<float>(i) / LateralThrustLimit::kDirections;
-    for (int j = 0; j < LateralThrustLimit::kNormalLevels; ++j) {
-      const float n = static_cast<float>(j) / (LateralThrustLimit::kNormalLevels - 1);
-      t[i][j] = 0.12f + 0.03f * std::cos(3.f * dir) + 0.1f * n * (1.f - n);
-    }
-  }
-  LateralThrustLimit l;
-  EXPECT_TRUE(l.setTable(t).ok);
-  return l;
+  return test::tableFrom([](float dir, float n) {
+    return 0.12f + 0.03f * std::cos(3.f * dir) + 0.1f * n * (1.f - n);
+  });
 }
 
 }  // namespace
