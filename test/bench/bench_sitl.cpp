@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 #include "SitlRunner.hpp"
@@ -13,6 +14,12 @@
 using namespace fullact::sitl;
 
 namespace {
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void run(benchmark::State& state, bool files) {
   Scenario sc;
@@ -31,6 +38,7 @@ void run(benchmark::State& state, bool files) {
     opt.out_dir = dir.string();
   }
   double simulated = 0.0;
+  const double thread_start = threadCpuSeconds();
   for (auto _ : state) {
     const RunResult r = runScenario(sc, nullptr, opt);
     if (!r.ok) {
@@ -39,11 +47,17 @@ void run(benchmark::State& state, bool files) {
     }
     simulated += r.summary.simTimeS();
   }
+  const double thread_s = threadCpuSeconds() - thread_start;
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   // Counter divided by the wall time (UseRealTime below): simulated seconds per second, as a user
-  // waits for them. The CPU column is the whole process's, the CSV writer's thread included.
+  // waits for them. The CPU column is the whole process's, the log writer's thread included.
   state.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  // The same per CPU second of the run's own thread: the wall-time figure of a machine with a core
+  // free for the writer, and less sensitive to other load than the wall time.
+  state.counters["sim_s_per_run_thread_s"] = simulated / thread_s;
+  state.counters["run_thread_ms"] =
+      benchmark::Counter(1e3 * thread_s / static_cast<double>(state.iterations()));
   state.SetLabel(std::string(state.range(0) == 0 ? "paper_waypoints" : "zero_tilt_gusts") +
                  " FA_ATT_MODE=" + std::to_string(state.range(1)) + (files ? " with files" : ""));
 }

@@ -181,28 +181,49 @@ struct FlightLog::Topics {
   int envelope{-1};
 };
 
-// The CSV writer: formats the samples' rows and writes them to the file, on its own thread. The
-// owner hands over batches of samples (add(), in order); the thread takes them in the same order,
-// so the bytes do not depend on the timing. At most kMaxBatches wait: a slower disk holds the
-// owner back instead of growing the queue.
-class FlightLog::CsvThread {
+// A ULog parameter change or logged string, in its place among the samples.
+struct UlogEvent {
+  size_t before{0};  // the index, in its batch, of the sample it precedes
+  bool is_param{false};
+  LogParam param;
+  UlogLevel level{UlogLevel::Info};
+  uint64_t time_us{0};
+  std::string text;
+};
+
+// The writer: formats the samples' CSV rows and ULog messages and writes both files, on its own
+// thread. The owner hands over batches (in order) of samples and of the ULog's parameter changes
+// and logged strings, each placed before the sample it preceded; the thread takes them in the
+// same order, so the bytes do not depend on the timing. At most kMaxBatches wait: a slower disk
+// holds the owner back instead of growing the queue.
+class FlightLog::WriterThread {
  public:
-  static constexpr size_t kBatch = 64;       // samples per handover
+  static constexpr size_t kBatch = 64;       // samples (or ULog events) per handover
   static constexpr size_t kMaxBatches = 16;  // waiting at most
 
-  explicit CsvThread(board::OutputFile& file) : file_(file), thread_([this] { run(); }) {
-    batch_.reserve(kBatch);
+  // `csv` and `ulog` may each be null (no such file); `writer` and `topics` belong to `ulog`. After
+  // this, only the thread touches them, until finish() or the destructor has stopped it.
+  WriterThread(board::OutputFile* csv, board::OutputFile* ulog, UlogWriter* writer,
+               const Topics* topics)
+      : csv_(csv), ulog_(ulog), writer_(writer), topics_(topics), thread_([this] { run(); }) {
+    batch_.samples.reserve(kBatch);
   }
-  ~CsvThread() { stop(true); }
-  CsvThread(const CsvThread&) = delete;
-  CsvThread& operator=(const CsvThread&) = delete;
+  ~WriterThread() { stop(true); }
+  WriterThread(const WriterThread&) = delete;
+  WriterThread& operator=(const WriterThread&) = delete;
 
   // Queues a sample; false with the thread's first write error once it has one.
   bool add(const LogSample& sample, std::string& error) {
-    batch_.push_back(sample);
-    return batch_.size() < kBatch || handOver(error);
+    batch_.samples.push_back(sample);
+    return batch_.samples.size() < kBatch || handOver(error);
   }
-  // Hands over what is left, waits for every row to be written; false with the first write error.
+  // Queues a ULog parameter change or logged string (arguments checked by the caller).
+  bool add(UlogEvent event, std::string& error) {
+    event.before = batch_.samples.size();
+    batch_.events.push_back(std::move(event));
+    return batch_.events.size() < kBatch || handOver(error);
+  }
+  // Hands over what is left, waits for everything to be written; false with the first error.
   bool finish(std::string& error) {
     const bool handed = handOver(error);
     stop(false);
@@ -214,24 +235,36 @@ class FlightLog::CsvThread {
   }
 
  private:
+  struct Batch {
+    std::vector<LogSample> samples;
+    std::vector<UlogEvent> events;  // in order; each before samples[event.before]
+  };
+
   bool handOver(std::string& error) {
     std::unique_lock<std::mutex> lock(mutex_);
     space_.wait(lock, [this] { return queue_.size() < kMaxBatches || !error_.empty(); });
     if (!error_.empty()) {
       error = error_;
-      batch_.clear();
+      batch_ = {};
       return false;
     }
-    if (!batch_.empty()) {
+    if (!batch_.samples.empty() || !batch_.events.empty()) {
       queue_.push_back(std::move(batch_));
-      batch_ = {};
-      batch_.reserve(kBatch);
+      // A written batch's storage again: no allocation, and no memory handed back and forth to the
+      // system (each costs a TLB flush on every core) per batch.
+      if (spare_.empty()) {
+        batch_ = {};
+        batch_.samples.reserve(kBatch);
+      } else {
+        batch_ = std::move(spare_.back());
+        spare_.pop_back();
+      }
       work_.notify_one();
     }
     return true;
   }
 
-  // `drop`: the rows still queued are not written (the log is being abandoned).
+  // `drop`: what is still queued is not written (the log is being abandoned).
   void stop(bool drop) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -248,10 +281,8 @@ class FlightLog::CsvThread {
   }
 
   void run() {
-    std::vector<CsvCell> cells;
-    std::string text;
     for (;;) {
-      std::vector<LogSample> batch;
+      Batch batch;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         work_.wait(lock, [this] { return !queue_.empty() || stopping_; });
@@ -262,29 +293,81 @@ class FlightLog::CsvThread {
         queue_.erase(queue_.begin());
       }
       space_.notify_one();
-      text.clear();
-      for (const LogSample& s : batch) {
-        appendCsvRow(s, text, &cells);
-        text += '\n';
-      }
       std::string why;
-      if (!file_.write(text, why)) {
-        std::lock_guard<std::mutex> lock(mutex_);
+      const bool ok = write(batch, why);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!ok) {
         error_ = why;
         queue_.clear();
         space_.notify_one();
         return;
       }
+      batch.samples.clear();
+      batch.events.clear();
+      spare_.push_back(std::move(batch));
     }
   }
 
-  board::OutputFile& file_;
-  std::vector<LogSample> batch_;  // the owner's, filling
+  bool write(const Batch& batch, std::string& why) {
+    text_.clear();
+    size_t e = 0;
+    for (size_t i = 0; i < batch.samples.size(); ++i) {
+      for (; e < batch.events.size() && batch.events[e].before == i; ++e) {
+        if (!writeEvent(batch.events[e], why)) {
+          return false;
+        }
+      }
+      if (csv_ != nullptr) {
+        appendCsvRow(batch.samples[i], text_, &cells_);
+        text_ += '\n';
+      }
+      if (ulog_ != nullptr && !writeUlog(batch.samples[i], why)) {
+        return false;
+      }
+    }
+    for (; e < batch.events.size(); ++e) {
+      if (!writeEvent(batch.events[e], why)) {
+        return false;
+      }
+    }
+    if (csv_ != nullptr && !csv_->write(text_, why)) {
+      return false;
+    }
+    if (ulog_ == nullptr) {
+      return true;
+    }
+    std::string& bytes = writer_->pending();
+    const bool ok = ulog_->write(bytes, why);
+    bytes.clear();
+    return ok;
+  }
+
+  bool writeEvent(const UlogEvent& e, std::string& why) {
+    if (!e.is_param) {
+      return writer_->writeLoggedString(e.level, e.time_us, e.text, why);
+    }
+    return e.param.is_int
+               ? writer_->addParameter(e.param.name, static_cast<int32_t>(e.param.value), why)
+               : writer_->addParameter(e.param.name, toFloat(e.param.value), why);
+  }
+
+  bool writeUlog(const LogSample& s, std::string& error);
+
+  board::OutputFile* const csv_;
+  board::OutputFile* const ulog_;
+  UlogWriter* const writer_;
+  const Topics* const topics_;
+  // The thread's own: the CSV cells kept from row to row, the batch's text, the ULog row.
+  std::vector<CsvCell> cells_;
+  std::string text_;
+  UlogRow row_;
+  Batch batch_;  // the owner's, filling
   std::mutex mutex_;
   std::condition_variable work_;   // a batch is queued, or stop
   std::condition_variable space_;  // a batch was taken, or a write failed
-  std::vector<std::vector<LogSample>> queue_;
-  std::string error_;  // the thread's first write error
+  std::vector<Batch> queue_;
+  std::vector<Batch> spare_;  // written, cleared, kept for reuse
+  std::string error_;         // the thread's first error
   bool stopping_{false};
   std::thread thread_;  // last: starts once everything above is constructed
 };
@@ -373,8 +456,9 @@ bool FlightLog::open(const FlightLogOptions& options, std::string& error) {
     abandon();
     return false;
   }
-  if (has_csv_) {
-    csv_thread_ = std::make_unique<CsvThread>(csv_);
+  if (has_csv_ || ulog_) {
+    writer_ = std::make_unique<WriterThread>(
+        has_csv_ ? &csv_ : nullptr, ulog_ ? &ulog_file_ : nullptr, ulog_.get(), topics_.get());
   }
   open_ = true;
   return true;
@@ -389,7 +473,7 @@ bool FlightLog::drainUlog(std::string& error) {
 
 void FlightLog::abandon() {
   open_ = false;
-  csv_thread_.reset();  // stops the thread before its file goes
+  writer_.reset();  // stops the thread before its files go
   csv_.abandon();
   ulog_file_.abandon();
   ulog_.reset();
@@ -477,8 +561,8 @@ bool FlightLog::openUlog(const FlightLogOptions& options, std::string& error) {
   return drainUlog(error);
 }
 
-bool FlightLog::writeUlog(const LogSample& s, std::string& error) {
-  UlogWriter& w = *ulog_;
+bool FlightLog::WriterThread::writeUlog(const LogSample& s, std::string& error) {
+  UlogWriter& w = *writer_;
   const Topics& t = *topics_;
   const uint64_t ts = s.time_us;
   UlogRow& r = row_;
@@ -570,10 +654,7 @@ bool FlightLog::write(const LogSample& sample, std::string& error) {
     error = "flight log: motor_count " + std::to_string(sample.motor_count) + " outside [0, 12]";
     return false;
   }
-  if (has_csv_ && !csv_thread_->add(sample, error)) {
-    return false;
-  }
-  if (ulog_ && !(writeUlog(sample, error) && drainUlog(error))) {
+  if (writer_ && !writer_->add(sample, error)) {
     return false;
   }
   last_time_us_ = sample.time_us;
@@ -589,9 +670,13 @@ bool FlightLog::parameterChanged(const LogParam& p, std::string& error) {
   if (!ulog_) {
     return true;
   }
-  const bool ok = p.is_int ? ulog_->addParameter(p.name, static_cast<int32_t>(p.value), error)
-                           : ulog_->addParameter(p.name, toFloat(p.value), error);
-  return ok && drainUlog(error);
+  if (!UlogWriter::checkParameter(p.name, p.is_int, error)) {
+    return false;
+  }
+  UlogEvent e;
+  e.is_param = true;
+  e.param = p;
+  return writer_->add(std::move(e), error);
 }
 
 bool FlightLog::message(UlogLevel level, uint64_t time_us, const std::string& text,
@@ -600,7 +685,17 @@ bool FlightLog::message(UlogLevel level, uint64_t time_us, const std::string& te
     error = "flight log not open";
     return false;
   }
-  return !ulog_ || (ulog_->writeLoggedString(level, time_us, text, error) && drainUlog(error));
+  if (!ulog_) {
+    return true;
+  }
+  if (!UlogWriter::checkLoggedString(text, error)) {
+    return false;
+  }
+  UlogEvent e;
+  e.level = level;
+  e.time_us = time_us;
+  e.text = text;
+  return writer_->add(std::move(e), error);
 }
 
 bool FlightLog::close(std::string& error) {
@@ -608,7 +703,8 @@ bool FlightLog::close(std::string& error) {
     error = "flight log not open";
     return false;
   }
-  const bool csv_done = !has_csv_ || (csv_thread_->finish(error) && csv_.commit(error));
+  const bool written = !writer_ || writer_->finish(error);
+  const bool csv_done = written && (!has_csv_ || csv_.commit(error));
   const bool ok = csv_done && (!ulog_ || ulog_file_.commit(error));
   if (!ok && has_csv_ && csv_done) {
     // One file without the other is not a log of the run: remove the one renamed already.

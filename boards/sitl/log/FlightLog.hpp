@@ -7,10 +7,11 @@
 //
 // Both files are written under temporary names ("<path>.part") through checked, buffered writes
 // (board::OutputFile): close() renames them to their names, and a log abandoned (or destroyed)
-// before close() leaves no file behind. The CSV rows are formatted and written by a thread of
-// their own, as PX4's logger writes from its own task: the samples go to it in batches, in order,
-// so the bytes are those a single thread would write. A CSV write error is reported by the
-// write() that hands over the next batch, or by close(); a ULog error by the call that meets it.
+// before close() leaves no file behind. Both files are formatted and written by a thread of their
+// own, as PX4's logger writes from its own task: the samples, parameter changes and messages go to
+// it in batches, in order, so the bytes are those a single thread would write. Bad arguments are
+// refused by the call; a write error is reported by the call that hands over the next batch, or by
+// close().
 #pragma once
 
 #include <cstdint>
@@ -82,17 +83,15 @@ class FlightLog {
 
  private:
   struct Topics;
-  class CsvThread;
+  class WriterThread;
   bool openUlog(const FlightLogOptions& options, std::string& error);
-  bool writeUlog(const LogSample& s, std::string& error);
   bool drainUlog(std::string& error);
 
   board::OutputFile csv_;
   board::OutputFile ulog_file_;
   std::unique_ptr<UlogWriter> ulog_;
   std::unique_ptr<Topics> topics_;
-  std::unique_ptr<CsvThread> csv_thread_;
-  UlogRow row_;  // reused for every topic and sample
+  std::unique_ptr<WriterThread> writer_;  // after open(), the files' only user until close()
   bool open_{false};
   bool has_csv_{false};
   size_t samples_{0};

@@ -310,20 +310,35 @@ bool UlogWriter::addInfo(const std::string& key, float value, std::string& error
   return writeKeyValue('I', "float " + key, &value, 4, error);
 }
 
-bool UlogWriter::addParameter(const std::string& name, float value, std::string& error) {
+bool UlogWriter::checkParameter(const std::string& name, bool is_int, std::string& error) {
   if (!validName(name)) {
     error = "ulog: invalid parameter name '" + name + "'";
     return false;
   }
-  return writeKeyValue('P', "float " + name, &value, 4, error);
+  // writeKeyValue's limit on the key "<type> <name>".
+  if (name.size() + (is_int ? 8 : 6) > 255) {
+    error = "ulog: key too long: " + name;
+    return false;
+  }
+  return true;
+}
+
+bool UlogWriter::checkLoggedString(const std::string& text, std::string& error) {
+  if (9 + text.size() > kMaxPayload) {
+    error = "ulog: logged string too long";
+    return false;
+  }
+  return true;
+}
+
+bool UlogWriter::addParameter(const std::string& name, float value, std::string& error) {
+  return checkParameter(name, false, error) &&
+         writeKeyValue('P', "float " + name, &value, 4, error);
 }
 
 bool UlogWriter::addParameter(const std::string& name, int32_t value, std::string& error) {
-  if (!validName(name)) {
-    error = "ulog: invalid parameter name '" + name + "'";
-    return false;
-  }
-  return writeKeyValue('P', "int32_t " + name, &value, 4, error);
+  return checkParameter(name, true, error) &&
+         writeKeyValue('P', "int32_t " + name, &value, 4, error);
 }
 
 int UlogWriter::addSubscription(const std::string& format_name, uint8_t multi_id,
@@ -384,8 +399,7 @@ bool UlogWriter::writeLoggedString(UlogLevel level, uint64_t timestamp_us, const
     error = "ulog: this host is not little endian";
     return false;
   }
-  if (9 + text.size() > kMaxPayload) {
-    error = "ulog: logged string too long";
+  if (!checkLoggedString(text, error)) {
     return false;
   }
   data_section_ = true;  // a logged string belongs to the data section

@@ -101,6 +101,11 @@ class UlogWriter {
   // parameter changes; readers take the time from the data around it).
   [[nodiscard]] bool addParameter(const std::string& name, float value, std::string& error);
   [[nodiscard]] bool addParameter(const std::string& name, int32_t value, std::string& error);
+  // What addParameter and writeLoggedString refuse in their arguments, for an owner that encodes
+  // later (FlightLog's writer thread) but must refuse at the call.
+  [[nodiscard]] static bool checkParameter(const std::string& name, bool is_int,
+                                           std::string& error);
+  [[nodiscard]] static bool checkLoggedString(const std::string& text, std::string& error);
 
   // ---- data section -----------------------------------------------------------------------------
   // Subscribes to a defined format; returns the msg_id (>= 0) or -1 with `error`. Starts the data

@@ -42,10 +42,17 @@ double yawOf(const Quatd& q) {
 Mat3d rotationOf(const Quatd& q) {
   const double s = 2.0 / q.squaredNorm();
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  // Element by element: Eigen's comma initializer costs about twice the arithmetic here.
   Mat3d r;
-  r << 1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),  //
-      s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x),   //
-      s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y);
+  r(0, 0) = 1.0 - s * (y * y + z * z);
+  r(0, 1) = s * (x * y - w * z);
+  r(0, 2) = s * (x * z + w * y);
+  r(1, 0) = s * (x * y + w * z);
+  r(1, 1) = 1.0 - s * (x * x + z * z);
+  r(1, 2) = s * (y * z - w * x);
+  r(2, 0) = s * (x * z - w * y);
+  r(2, 1) = s * (y * z + w * x);
+  r(2, 2) = 1.0 - s * (x * x + y * y);
   return r;
 }
 
@@ -200,7 +207,9 @@ Simulator::Simulator(const VehicleDesc& vehicle, const EnvironmentDesc& environm
     decay_down_full_[i] = std::exp(-dt_ / r.tau_down);
     decay_down_half_[i] = std::exp(-0.5 * dt_ / r.tau_down);
     eff_[i] = 1.0;
-    rotor_moment_[i] = r.position.cross(r.axis) - r.km * r.axis;
+    thrust_coeff_[i] = eff_[i] * r.kf;
+    const Vec3d moment = r.position.cross(r.axis) - r.km * r.axis;
+    rotor_wrench_[i] = {r.axis.x(), r.axis.y(), r.axis.z(), moment.x(), moment.y(), moment.z()};
   }
   inertia_inv_ = vehicle_.inertia.inverse();
   inv_mass_ = 1.0 / vehicle_.mass;
@@ -232,6 +241,7 @@ void Simulator::setRotorSpeeds(const std::array<double, kMaxRotors>& w) {
     const double lim = vehicle_.rotors[i].w_max;
     w_[i] = std::isfinite(w[i]) ? std::clamp(w[i], -lim, lim) : 0.0;
   }
+  wrench_now_valid_ = false;
 }
 
 void Simulator::setExternalWrench(const Vec3d& force, const Vec3d& torque) {
@@ -246,8 +256,11 @@ double Simulator::rotorThrust(int i) const {
 
 void Simulator::updateFailures(double t) {
   for (const RotorFailure& f : env_.failures) {
-    if (t >= f.time) {
-      eff_[static_cast<size_t>(f.rotor)] = f.efficiency;
+    const auto i = static_cast<size_t>(f.rotor);
+    if (t >= f.time && eff_[i] != f.efficiency) {
+      eff_[i] = f.efficiency;
+      thrust_coeff_[i] = eff_[i] * vehicle_.rotors[i].kf;
+      wrench_now_valid_ = false;
     }
   }
 }
@@ -267,13 +280,16 @@ Simulator::ExternalWrench Simulator::externalWrench(double t) const {
 }
 
 Simulator::BodyWrench Simulator::rotorWrench(const std::array<double, kMaxRotors>& w) const {
-  BodyWrench out;
+  std::array<double, 6> sum{};
   for (size_t i = 0; i < vehicle_.rotors.size(); ++i) {
-    const RotorDesc& r = vehicle_.rotors[i];
-    const double thrust = eff_[i] * r.kf * w[i] * std::fabs(w[i]);
-    out.force += thrust * r.axis;
-    out.torque += thrust * rotor_moment_[i];
+    const double thrust = thrust_coeff_[i] * w[i] * std::fabs(w[i]);
+    for (size_t k = 0; k < 6; ++k) {
+      sum[k] += thrust * rotor_wrench_[i][k];
+    }
   }
+  BodyWrench out;
+  out.force = Vec3d(sum[0], sum[1], sum[2]);
+  out.torque = Vec3d(sum[3], sum[4], sum[5]);
   return out;
 }
 
@@ -343,10 +359,10 @@ Simulator::Deriv Simulator::derivative(const State& s, const BodyWrench& rotors,
   // q' = q (x) (0, w) / 2
   const Quatd& q = s.attitude;
   const Vec3d& w = s.rates;
-  d.dq << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
-      0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
-      0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
-      0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
+  d.dq(0) = -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z());
+  d.dq(1) = 0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y());
+  d.dq(2) = 0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z());
+  d.dq(3) = 0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
   if (forces != nullptr) {
     forces->rotor_force = rotors.force;
     forces->rotor_torque = rotors.torque;
@@ -412,7 +428,7 @@ void Simulator::step(const Commands& u) {
     w_half[i] = cmd + (w0 - cmd) * e_half;
     w_full[i] = cmd + (w0 - cmd) * e_full;
   }
-  const BodyWrench r0 = rotorWrench(w_);
+  const BodyWrench r0 = wrench_now_valid_ ? wrench_now_ : rotorWrench(w_);
   const BodyWrench r_half = rotorWrench(w_half);
   const BodyWrench r1 = rotorWrench(w_full);
   const Vec3d wind0 = wind_.velocity(t);
@@ -446,6 +462,8 @@ void Simulator::step(const Commands& u) {
     state_.attitude.normalize();
   }
   w_ = w_full;
+  wrench_now_ = r1;
+  wrench_now_valid_ = true;
   ++steps_;
   wind_.step();
   if (airborne) {

@@ -220,6 +220,8 @@ TEST(FlightLog, RefusesBadInput) {
   s.motor_count = -1;
   EXPECT_FALSE(log.write(s, err));
   EXPECT_FALSE(log.parameterChanged({"BAD-NAME", false, 1}, err));
+  EXPECT_FALSE(log.message(UlogLevel::Info, 1, std::string(70'000, 'x'), err));
+  EXPECT_NE(err.find("too long"), std::string::npos) << err;
   EXPECT_EQ(log.sampleCount(), 1u);
   ASSERT_TRUE(log.close(err)) << err;
   // Refused samples left nothing behind: one CSV row, one row per topic.
@@ -279,6 +281,45 @@ TEST(FlightLog, CsvThreadWritesEveryRowInOrder) {
     EXPECT_EQ(text.substr(text.size() - expected.size()), expected) << n << " rows";
     EXPECT_EQ(log_test::readCsv(o.csv_path).rows.size(), static_cast<size_t>(n));
   }
+}
+
+// The ULog's parameter changes and logged strings go to the writer thread with the samples: each
+// lands exactly where it was written among the data rows, at batch boundaries (64 samples), before
+// the first sample, back to back and after the last.
+TEST(FlightLog, UlogEventsKeepTheirPlaceAmongTheSamples) {
+  const std::string dir = log_test::tempDir("events");
+  std::string err;
+  FlightLog log;
+  FlightLogOptions o;
+  o.ulog_path = dir + "/events.ulg";
+  ASSERT_TRUE(log.open(o, err)) << err;
+  const int n = 300;
+  const std::vector<int> at = {0, 1, 63, 64, 65, 127, 128, 129, 200, 200, 300};
+  size_t next = 0;
+  for (int i = 0; i <= n; ++i) {
+    for (; next < at.size() && at[next] == i; ++next) {
+      ASSERT_TRUE(log.parameterChanged({"MPC_XY_P", false, static_cast<double>(next)}, err)) << err;
+      ASSERT_TRUE(log.message(UlogLevel::Info, static_cast<uint64_t>(i) * 10'000u,
+                              "event " + std::to_string(next), err))
+          << err;
+    }
+    if (i < n) {
+      LogSample s = synthetic(i % 50);
+      s.time_us = static_cast<uint64_t>(i) * 10'000u;
+      ASSERT_TRUE(log.write(s, err)) << err;
+    }
+  }
+  ASSERT_TRUE(log.close(err)) << err;
+  ulog_test::File f;
+  ASSERT_TRUE(ulog_test::parse(ulog_test::readBytes(o.ulog_path), f, err)) << err;
+  ASSERT_EQ(f.params.size(), at.size());
+  ASSERT_EQ(f.strings.size(), at.size());
+  for (size_t k = 0; k < at.size(); ++k) {
+    EXPECT_EQ(f.params[k].second.value, static_cast<double>(k));
+    EXPECT_EQ(f.params[k].second.data_rows_before, static_cast<size_t>(at[k]) * 11u) << k;
+    EXPECT_EQ(f.strings[k].text, "event " + std::to_string(k));
+  }
+  EXPECT_EQ(f.data["vehicle_attitude"].size(), static_cast<size_t>(n));
 }
 
 // A CSV that cannot grow (the process's file size limit, as a full disk): a later write() and

@@ -317,6 +317,48 @@ TEST(SimDynamics, RotorFailureRemovesThrustFromItsTime) {
   EXPECT_GT(sim.forces().acceleration.z(), 1.0);             // and sinking
 }
 
+// A step starts from the rotor wrench its predecessor ended on instead of recomputing it: that must
+// be the wrench of the speeds at the step's start with the efficiencies in force during the step,
+// through random commands, speeds set from outside, and efficiency changes.
+TEST(SimDynamics, KeptRotorWrenchIsThatOfTheSpeedsAndEfficienciesInForce) {
+  const VehicleDesc v = paperHexarotor();
+  EnvironmentDesc env = emptySky();
+  env.failures.push_back({2, 0.3, 0.5});
+  env.failures.push_back({2, 0.7, 0.0});
+  env.failures.push_back({5, 1.1, 0.8});
+  Simulator sim;
+  std::string why;
+  ASSERT_TRUE(sim.init(v, env, 1e-3, why)) << why;
+  startAt(sim, Vec3d(0.0, 0.0, -50.0), hoverCommand(v));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 1500; ++k) {
+    std::array<double, kMaxRotors> w{};
+    for (int i = 0; i < 6; ++i) {
+      w[static_cast<size_t>(i)] = sim.rotorSpeed(i);
+    }
+    if (k % 100 == 50) {  // speeds set from outside
+      for (int i = 0; i < 6; ++i) {
+        w[static_cast<size_t>(i)] *= 0.9;
+      }
+      sim.setRotorSpeeds(w);
+    }
+    Commands c{};
+    for (int i = 0; i < 6; ++i) {
+      c[static_cast<size_t>(i)] = u(rng);
+    }
+    sim.step(c);
+    Vec3d force = Vec3d::Zero();
+    for (size_t i = 0; i < 6; ++i) {
+      const RotorDesc& r = v.rotors[i];
+      force += (sim.rotorEfficiency(static_cast<int>(i)) * r.kf * w[i] * std::fabs(w[i])) * r.axis;
+    }
+    ASSERT_LT((sim.forces().rotor_force - force).norm(), 1e-9) << "step " << k;
+  }
+  EXPECT_EQ(sim.rotorEfficiency(2), 0.0);
+  EXPECT_EQ(sim.rotorEfficiency(5), 0.8);
+}
+
 TEST(SimDynamics, RefusesInvalidDescriptionsWithAClearMessage) {
   const VehicleDesc good = paperHexarotor();
   const EnvironmentDesc env;

@@ -168,7 +168,14 @@ class Simulator {
   State state_;
   std::array<double, kMaxRotors> w_{};
   std::array<double, kMaxRotors> eff_{};
-  std::array<Vec3d, kMaxRotors> rotor_moment_{};  // N m per N of thrust: p x a - km a
+  // Per rotor: eff kf (thrust per w |w|), then the body force and torque per N of thrust, the axis
+  // a and the moment p x a - km a, packed for rotorWrench's loop.
+  std::array<double, kMaxRotors> thrust_coeff_{};
+  std::array<std::array<double, 6>, kMaxRotors> rotor_wrench_{};
+  // rotorWrench(w_), kept from the step before (its last stage): valid until the speeds or an
+  // efficiency change.
+  BodyWrench wrench_now_;
+  bool wrench_now_valid_{false};
   // exp(-dt/tau) and exp(-dt/(2 tau)) per rotor for tau_up and tau_down: exact motor response.
   std::array<double, kMaxRotors> decay_up_full_{};
   std::array<double, kMaxRotors> decay_up_half_{};
