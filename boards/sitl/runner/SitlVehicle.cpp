@@ -183,9 +183,11 @@ PlantEvent SitlVehicle::advance() {
   return PlantEvent::None;
 }
 
-uint64_t SitlVehicle::timeUs() const {
-  return static_cast<uint64_t>(std::llround(sim_.time() * 1e6));
-}
+// The step count times the whole-microsecond period: what rounding the time in seconds gives, without
+// a library call per step.
+static_assert(1e6 / kScenarioStepHz == 1000.0, "the lockstep period is 1000 us");
+
+uint64_t SitlVehicle::timeUs() const { return sim_.steps() * 1000u; }
 
 const FlightControllerOutput& SitlVehicle::control() {
   estimate_ = estimateOf(sim_.measuredState());
