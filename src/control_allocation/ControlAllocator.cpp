@@ -344,23 +344,28 @@ AllocationOutput ControlAllocation::allocate(const Vec3& torque_sp, const Vec3& 
     default: u = allocatePrioritized(d, out.iterations, out.status, achieved, have_achieved); break;
   }
   const int n = eff_->rotorCount();
-  for (int i = n; i < kMaxRotors; ++i) {
-    u(i) = 0.f;
-  }
   if (!have_achieved) {
     achieved = eff_->wrenchOf(u);
   }
   out.count = n;
+  // Every method's commands past the rotor count are 0 (the pseudo-inverse's rows there are 0, and
+  // the box there is [0, 0]).
   Eigen::Map<Rotors>(out.u.data()) = u;
   out.torque_achieved = achieved.head<3>();
   out.thrust_achieved = achieved.tail<3>();
-  out.unallocated_torque = d.head<3>() - out.torque_achieved;
-  out.unallocated_thrust = d.tail<3>() - out.thrust_achieved;
-  using Flags = Eigen::Array<bool, 6, 1>;
-  const Eigen::Array<float, 6, 1> e = (d - achieved).array();
-  Eigen::Map<Flags>(out.saturation_positive.data()) = e > kSaturationTolerance;
-  Eigen::Map<Flags>(out.saturation_negative.data()) = e < -kSaturationTolerance;
-  out.saturated = (e.abs() > kSaturationTolerance).any();
+  // What is not achieved, and in which direction each axis is saturated (one pass: this runs in
+  // every rate-loop step).
+  bool saturated = false;
+  for (int r = 0; r < 6; ++r) {
+    const float e = d(r) - achieved(r);
+    (r < 3 ? out.unallocated_torque(r) : out.unallocated_thrust(r - 3)) = e;
+    const bool positive = e > kSaturationTolerance;
+    const bool negative = e < -kSaturationTolerance;
+    out.saturation_positive[static_cast<size_t>(r)] = positive;
+    out.saturation_negative[static_cast<size_t>(r)] = negative;
+    saturated = saturated || positive || negative;  // |e| > tolerance
+  }
+  out.saturated = saturated;
   return out;
 }
 

@@ -119,18 +119,26 @@ const char* Effectiveness::actuationMessage() const {
          "applies";
 }
 
+// (Both in the rate loop's path: the sums are kept in registers, and no rotor vector is zeroed
+// first, which the Cortex-M4F build does by a memset call; the products and their order are those
+// of the column and row expressions.)
 Effectiveness::Wrench Effectiveness::wrenchOf(const RotorVector& u) const {
-  Wrench w = Wrench::Zero();
+  float w[6] = {0.f, 0.f, 0.f, 0.f, 0.f, 0.f};
   for (int j = 0; j < count_; ++j) {
-    w += normalized_.col(j) * u(j);
+    const float* b = normalized_.col(j).data();
+    const float uj = u(j);
+    for (int r = 0; r < 6; ++r) {
+      w[r] += b[r] * uj;
+    }
   }
-  return w;
+  return Wrench(Eigen::Map<const Wrench>(w));
 }
 
 Effectiveness::RotorVector Effectiveness::pseudoInverseTimes(const Wrench& w) const {
-  RotorVector u = RotorVector::Zero();
-  for (int j = 0; j < count_; ++j) {
-    u(j) = pinv_.row(j).dot(w.transpose());
+  const Wrench v = w;  // (a local copy: loaded once, not once per row)
+  RotorVector u;
+  for (int j = 0; j < kMaxRotors; ++j) {
+    u(j) = j < count_ ? pinv_.row(j).dot(v.transpose()) : 0.f;
   }
   return u;
 }
