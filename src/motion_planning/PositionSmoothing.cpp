@@ -177,6 +177,10 @@ const Motion3D& PositionSmoothing::update(float dt, const Vec3& target, const Ve
   // elsewhere): turn the velocity toward the target first, or, when the target is too close for
   // that (braking takes more than half the distance), stop; once the velocity is along the line
   // (or zero), fly the line. (Hysteresis between the two cross-track speeds.)
+  if (!braking_ && restsOnLine(target, next)) {
+    turning_ = false;
+    return state_;  // what step() computes from here: rest on the target (hover's every update)
+  }
   const Vec3 d = target - state_.x;
   const float dist = d.norm();
   const Vec3 u = dist > 1e-6f ? Vec3(d / dist) : direction_;
@@ -203,6 +207,18 @@ const Motion3D& PositionSmoothing::update(float dt, const Vec3& target, const Ve
     step(dt, target, next, acceptance_radius);
   }
   return state_;
+}
+
+// At rest exactly on the target at the end of its line, with no corner after it. step() would plan
+// the along-line approach from rest over no distance (which stays at rest), leave the across-line
+// axes alone (inside the deadband) and put the state back on the target, with the line's position
+// at its end: the state it starts from. Its end point is checked as step() checks it (it is off the
+// target by the rounding of the line's construction only).
+bool PositionSmoothing::restsOnLine(const Vec3& target, const Vec3& next) const {
+  const Vec3 zero = Vec3::Zero();
+  return line_valid_ && state_.v == zero && state_.a == zero && state_.x == target &&
+         target == line_target_ && line_at_ == Vec3(line_length_, 0.f, 0.f) && !isFinite(next) &&
+         (target - (line_start_ + line_length_ * line_dir_)).norm() < 1e-3f;
 }
 
 void PositionSmoothing::turn(float dt, const Vec3& target, const Vec3& next,

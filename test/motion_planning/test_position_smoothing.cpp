@@ -115,6 +115,18 @@ TEST(PositionSmoothing, RandomWaypointPairsFromRest) {
     }
     ASSERT_TRUE(gen.atRest(target)) << "pair " << k << " not at rest after " << steps << " steps";
     EXPECT_TRUE(gen.state().v.isZero());
+    // Resting there, each further update keeps the state exactly (without planning: the shortcut
+    // for a rest at the line's end), as the full planning step does for a generator started at rest
+    // on the target (its first update takes up a line of length 0).
+    PositionSmoothing fresh;
+    ASSERT_TRUE(fresh.setParams(p));
+    fresh.reset(target, Vec3::Zero(), Vec3::Zero());
+    for (int i = 0; i < 3; ++i) {
+      const Motion3D a = gen.update(kDt, target, nan3, 0.f);
+      const Motion3D b = fresh.update(kDt, target, nan3, 0.f);
+      ASSERT_TRUE(a.x == target && a.v == Vec3::Zero() && a.a == Vec3::Zero()) << "pair " << k;
+      ASSERT_TRUE(b.x == target && b.v == Vec3::Zero() && b.a == Vec3::Zero()) << "pair " << k;
+    }
     const double t = steps * static_cast<double>(kDt);
     EXPECT_LE(t, 1.02 * t_plan + 2.0 * kDt) << "pair " << k << " length " << d;
     EXPECT_GE(t, t_plan - kDt) << "pair " << k;

@@ -92,6 +92,8 @@ class PositionSmoothing {
                     float acceptance_radius) const;
 
  private:
+  bool restsOnLine(const Vec3& target, const Vec3& next) const;
+
   PositionSmoothingParams params_{};
   Motion3D state_{};
   Vec3 direction_{1.f, 0.f, 0.f};  // last direction to the target, for when it is reached
