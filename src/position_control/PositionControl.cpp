@@ -112,6 +112,7 @@ Result PositionControl::setParams(const PositionControlParams& params) {
     vel_int_.z() = clampf(vel_int_.z(), -kGravity, kGravity);
   }
   params_ = params;
+  tan_tilt_max_ = std::tan(params_.tilt_max);
   return Result::success();
 }
 
@@ -171,21 +172,21 @@ void PositionControl::setInputSetpoint(const TrajectorySetpoint& setpoint) {
 }
 
 bool PositionControl::inputValid() const {
-  bool valid = true;
+  // (Each value's finiteness taken once.)
+  bool p[3];
+  bool v[3];
+  bool a[3];
   for (int i = 0; i < 3; ++i) {
-    valid = valid &&
-            (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i)) || std::isfinite(acc_sp_(i)));
+    p[i] = std::isfinite(pos_sp_(i));
+    v[i] = std::isfinite(vel_sp_(i));
+    a[i] = std::isfinite(acc_sp_(i));
   }
-  valid = valid && (std::isfinite(pos_sp_.x()) == std::isfinite(pos_sp_.y()));
-  valid = valid && (std::isfinite(vel_sp_.x()) == std::isfinite(vel_sp_.y()));
-  valid = valid && (std::isfinite(acc_sp_.x()) == std::isfinite(acc_sp_.y()));
-  for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(pos_sp_(i))) {
-      valid = valid && std::isfinite(states_.position(i));
-    }
+  bool valid = p[0] == p[1] && v[0] == v[1] && a[0] == a[1];
+  for (int i = 0; i < 3 && valid; ++i) {
+    valid = (p[i] || v[i] || a[i]) && (!p[i] || std::isfinite(states_.position(i)));
     // A controlled position also runs the velocity PID, which needs velocity and its derivative.
-    if (std::isfinite(pos_sp_(i)) || std::isfinite(vel_sp_(i))) {
-      valid = valid && std::isfinite(states_.velocity(i)) && std::isfinite(states_.acceleration(i));
+    if (valid && (p[i] || v[i])) {
+      valid = std::isfinite(states_.velocity(i)) && std::isfinite(states_.acceleration(i));
     }
   }
   return valid;
@@ -250,7 +251,7 @@ void PositionControl::velocityControl(float dt, const CapacitySource* capacity) 
   // Cutting the vertical part could lean the vector past the tilt limit (PX4 lets that happen);
   // FullAct keeps the limit on the final vector too, since the strategies take its direction.
   if (params_.tilt_max < kPi / 2.f - 1e-3f) {
-    thr_xy_max = fminOf(thr_xy_max, -thr_sp_.z() * std::tan(params_.tilt_max));
+    thr_xy_max = fminOf(thr_xy_max, -thr_sp_.z() * tan_tilt_max_);
   }
   // Bounded push: held still against an obstacle, no more than the strategy gives without tilting.
   PushLimit::Input push;

@@ -139,6 +139,7 @@ class PositionControl {
   Vec3 vel_int_{0.f, 0.f, 0.f};
   Vec2 thr_xy_produced_{kNaN, kNaN};
   float capacity_{std::numeric_limits<float>::infinity()};
+  float tan_tilt_max_{std::tan(PositionControlParams{}.tilt_max)};  // of params_, for each update
   PushLimit push_{};
 };
 
