@@ -167,7 +167,7 @@ void FlightController::runPosition(float dt, const VehicleState& state) {
   s.position = state.position;
   s.velocity = state.velocity;
   s.acceleration = acceleration_.value();
-  s.yaw = eulerFromQuat(state.attitude).z();
+  s.yaw = yawFromQuat(state.attitude);
   position_control_.setState(s);
   const PositionSetpointTriplet& targets = navigator_.update(navigatorInput(state, s.yaw));
   if (navigator_.takeoffComplete()) {

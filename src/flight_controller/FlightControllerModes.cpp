@@ -98,7 +98,7 @@ void FlightController::updateCommander(uint64_t time_us, const VehicleState& sta
 }
 
 bool FlightController::idleOnGround(const VehicleState& state) {
-  const float yaw = eulerFromQuat(state.attitude).z();
+  const float yaw = yawFromQuat(state.attitude);
   const PositionSetpointTriplet& targets = navigator_.update(navigatorInput(state, yaw));
   if (modes_.takeoffRequested(commander_.navState(), targets,
                               FlightTaskState{state.position, state.velocity, yaw})) {

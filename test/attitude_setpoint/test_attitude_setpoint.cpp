@@ -67,6 +67,28 @@ TEST(AttitudeSetpointWorked, FullAndMinimumTiltForwardAcceleration) {
               2e-3f);
 }
 
+// The heading alone (the position loop's) is the ZYX yaw exactly, in the singular branches (pitch
+// within 1e-3 rad of +-90 deg, all rotation put in yaw) too.
+TEST(EulerAngles, YawFromQuatIsTheEulerYaw) {
+  EXPECT_NEAR(yawFromQuat(quatFromEuler(0.1f, 0.2f, 0.7f)), 0.7f, 1e-6f);
+  EXPECT_NEAR(yawFromQuat(quatFromEuler(0.f, 0.f, -2.5f)), -2.5f, 1e-6f);
+  test::Rng rng(23u);
+  int singular = 0;
+  for (int i = 0; i < kRandomCases; ++i) {
+    Quat q = rng.quat();
+    if (i % 2 == 1) {
+      // Near the singularity: pitch within 2e-3 rad of +-90 deg.
+      const float pitch = (i % 4 == 1 ? 1.f : -1.f) * (kPi / 2.f - rng.uniform(0.f, 2e-3f));
+      q = quatFromEuler(rng.uniform(-kPi, kPi), pitch, rng.uniform(-kPi, kPi));
+    }
+    const Vec3 e = eulerFromQuat(q);
+    singular += eulerSingular(e.y()) ? 1 : 0;
+    EXPECT_EQ(yawFromQuat(q), e.z()) << "case " << i;
+  }
+  EXPECT_GT(singular, kRandomCases / 8);  // both kinds of case were met
+  EXPECT_LT(singular, kRandomCases / 2);
+}
+
 TEST(AttitudeSetpointWorked, FullTiltPointsBodyZAgainstThrust) {
   // Forward thrust at yaw 0 pitches the nose down: negative pitch of atan(0.1 / 0.5).
   const Quat q = steadyTarget(AttitudeStrategy::FullTilt, Vec3(0.1f, 0.f, -0.5f), 0.f, nullptr);

@@ -139,23 +139,31 @@ inline Quat quatFromEuler(float roll, float pitch, float yaw) {
 
 // ZYX Euler angles (roll, pitch, yaw) of a rotation matrix, as PX4's matrix::Eulerf, including its
 // handling of the pitch = +-90 deg singularity (roll set to zero, all rotation put in yaw).
-inline Vec3 eulerFromRotation(const Mat3& R) {
-  const float pitch = std::asin(clampf(-R(2, 0), -1.f, 1.f));
-  float roll;
-  float yaw;
+inline float eulerPitch(const Mat3& R) { return std::asin(clampf(-R(2, 0), -1.f, 1.f)); }
+inline bool eulerSingular(float pitch) {
+  return std::fabs(pitch - kPi / 2.f) < 1.0e-3f || std::fabs(pitch + kPi / 2.f) < 1.0e-3f;
+}
+inline float eulerYaw(const Mat3& R, float pitch) {
   if (std::fabs(pitch - kPi / 2.f) < 1.0e-3f) {
-    roll = 0.f;
-    yaw = std::atan2(R(1, 2), R(0, 2));
-  } else if (std::fabs(pitch + kPi / 2.f) < 1.0e-3f) {
-    roll = 0.f;
-    yaw = std::atan2(-R(1, 2), -R(0, 2));
-  } else {
-    roll = std::atan2(R(2, 1), R(2, 2));
-    yaw = std::atan2(R(1, 0), R(0, 0));
+    return std::atan2(R(1, 2), R(0, 2));
   }
-  return Vec3(roll, pitch, yaw);
+  if (std::fabs(pitch + kPi / 2.f) < 1.0e-3f) {
+    return std::atan2(-R(1, 2), -R(0, 2));
+  }
+  return std::atan2(R(1, 0), R(0, 0));
+}
+inline Vec3 eulerFromRotation(const Mat3& R) {
+  const float pitch = eulerPitch(R);
+  const float roll = eulerSingular(pitch) ? 0.f : std::atan2(R(2, 1), R(2, 2));
+  return Vec3(roll, pitch, eulerYaw(R, pitch));
 }
 inline Vec3 eulerFromQuat(const Quat& q) { return eulerFromRotation(q.toRotationMatrix()); }
+// eulerFromQuat(q).z() without the roll (whose library call the compiler must keep: it may set
+// errno), for the loops that need the heading only.
+inline float yawFromQuat(const Quat& q) {
+  const Mat3 R = q.toRotationMatrix();
+  return eulerYaw(R, eulerPitch(R));
+}
 
 // Tilt of an attitude: the angle between its body z axis and NED down, and the direction (from
 // North toward East) in which the thrust vector -z_B leans. Direction is 0 when there is no tilt.
