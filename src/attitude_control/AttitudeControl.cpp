@@ -60,12 +60,14 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
     return Vec3::Zero();
   }
   const Quat q(q_in.coeffs() / qn);
-  Quat qd = attitude_setpoint_q_;
+  const Quat& qd = attitude_setpoint_q_;
+  const Quat q_inv = q.inverse();
 
   // Reduced attitude: the smallest rotation that brings the current thrust axis onto the desired
-  // one.
-  const Vec3 e_z = q * Vec3::UnitZ();
-  const Vec3 e_z_d = qd * Vec3::UnitZ();
+  // one. (The body z axes in NED are the rotations' third columns: the compiler computes only
+  // those entries, the same values as rotating the unit vector, with fewer operations.)
+  const Vec3 e_z = q.toRotationMatrix().col(2);
+  const Vec3 e_z_d = qd.toRotationMatrix().col(2);
   Quat qd_red;
   if (e_z.dot(e_z_d) < -1.f + 1e-5f) {
     // Upside down relative to the setpoint: the shortest tilt axis is undefined; use the full
@@ -82,11 +84,14 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   }
   const float w = clampf(q_mix.w(), -1.f, 1.f);
   const float z = clampf(q_mix.z(), -1.f, 1.f);
-  qd = qd_red * Quat(std::cos(params_.yaw_weight * std::acos(w)), 0.f, 0.f,
-                     std::sin(params_.yaw_weight * std::asin(z)));
+  const float c = std::cos(params_.yaw_weight * std::acos(w));
+  const float s = std::sin(params_.yaw_weight * std::asin(z));
+  // qd_red * (c, 0, 0, s), written out without the factor's two zero components (the same sums).
+  const Quat qd_yaw(qd_red.w() * c - qd_red.z() * s, qd_red.x() * c + qd_red.y() * s,
+                    qd_red.y() * c - qd_red.x() * s, qd_red.z() * c + qd_red.w() * s);
 
   // Error quaternion in the body frame, shortest way round.
-  Quat qe = q.inverse() * qd;
+  Quat qe = q_inv * qd_yaw;
   if (qe.w() < 0.f) {
     qe.coeffs() = -qe.coeffs();
   }
@@ -94,7 +99,7 @@ Vec3 AttitudeControl::update(const Quat& q_in) const {
   Vec3 rate_sp = eq.cwiseProduct(proportional_gain_);
 
   // Yaw rate feed-forward is about NED down: express that axis in the body frame.
-  rate_sp += (q.inverse() * Vec3::UnitZ()) * yawspeed_setpoint_;
+  rate_sp += q_inv.toRotationMatrix().col(2) * yawspeed_setpoint_;
 
   for (int i = 0; i < 3; ++i) {
     rate_sp(i) = clampf(rate_sp(i), -params_.rate_max(i), params_.rate_max(i));
