@@ -251,34 +251,49 @@ ControlAllocation::Rotors ControlAllocation::allocatePrioritized(const Wrench& d
     }
     g = std::sqrt(g);
     // Householder H = I - 2 v v^T / v^T v with v = dh + sign(dh_0) e_0 maps dh = d_k / |d_k| to
-    // -sign(dh_0) e_0; the rows of H B_k are the along row (first) and the across rows.
-    float v[6] = {};
-    float vv = 1.f;
-    float along_sign = 1.f;
-    if (g > 0.f) {
-      for (int i = 0; i < m; ++i) {
-        v[i] = d(rows[i]) / g;
+    // -sign(dh_0) e_0; the rows of H B_k are the along row (first) and the across rows, and
+    // H B_k u = H (s d_k) = -sign(dh_0) sigma e_0.
+    if (m == 1) {
+      // (H = -1, exactly what the general form below computes for one row.)
+      const int r = rows[0];
+      const float flip = g > 0.f ? -1.f : 1.f;
+      for (int j = 0; j < n; ++j) {
+        lp_.setCoefficient(r, j, flip * B(r, j));
       }
-      along_sign = v[0] >= 0.f ? 1.f : -1.f;
-      v[0] += along_sign;
-      vv = 0.f;
-      for (int i = 0; i < m; ++i) {
-        vv += v[i] * v[i];
+      lp_.setCoefficient(r, n + k, g > 0.f ? (d(r) >= 0.f ? 1.f : -1.f) : 0.f);
+    } else {
+      float v[6] = {};               // (fixed size: a few stores)
+      for (int i = 0; i < m; ++i) {  // (0 without demand)
+        v[i] = g > 0.f ? d(rows[i]) / g : 0.f;
       }
-    }
-    const float h = 2.f / vv;
-    for (int j = 0; j < n; ++j) {
-      float vb = 0.f;  // v^T (column j of B_k)
+      float vv = 1.f;
+      float along_sign = 1.f;
+      if (g > 0.f) {
+        along_sign = v[0] >= 0.f ? 1.f : -1.f;
+        v[0] += along_sign;
+        vv = 0.f;
+        for (int i = 0; i < m; ++i) {
+          vv += v[i] * v[i];
+        }
+      }
+      const float h = 2.f / vv;
+      float hv[6];
       for (int i = 0; i < m; ++i) {
-        vb += v[i] * B(rows[i], j);
+        hv[i] = h * v[i];
+      }
+      for (int j = 0; j < n; ++j) {
+        const float* const col = &B(0, j);
+        float vb = 0.f;  // v^T (column j of B_k)
+        for (int i = 0; i < m; ++i) {
+          vb += v[i] * col[rows[i]];
+        }
+        for (int i = 0; i < m; ++i) {
+          lp_.setCoefficient(rows[i], j, col[rows[i]] - hv[i] * vb);
+        }
       }
       for (int i = 0; i < m; ++i) {
-        lp_.setCoefficient(rows[i], j, B(rows[i], j) - h * v[i] * vb);
+        lp_.setCoefficient(rows[i], n + k, (i == 0 && g > 0.f) ? along_sign : 0.f);
       }
-    }
-    for (int i = 0; i < m; ++i) {
-      // H B_k u = H (s d_k) = -sign(dh_0) sigma e_0.
-      lp_.setCoefficient(rows[i], n + k, (i == 0 && g > 0.f) ? along_sign : 0.f);
     }
     // A level without demand is held at zero (sigma fixed at 0, meaningless there).
     lp_.setBounds(n + k, 0.f, g);
