@@ -26,8 +26,9 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
     for (int l = 0; l < levels_; ++l) {
       ncost_[l] = 0;
       for (int j = 0; j < n_ + 2 * m_; ++j) {
-        if (costOf(l, j) != 0) {
-          cost_var_[l][ncost_[l]++] = static_cast<unsigned char>(j);
+        const S c = costOf(l, j);
+        if (c != 0) {
+          cost_var_[l][ncost_[l]++] = static_cast<unsigned char>(j | (c < 0 ? kBestUpper : 0));
         }
       }
     }
@@ -37,7 +38,7 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
   if (!last_warm_) {
     initialize();
   }
-  has_basis_ = true;  // (level 0's reduced costs are fresh)
+  has_basis_ = true;
 
   S col[dim(kMaxRows)];
   // One level at a time (preemptive LP): price on level `level_` only; when nothing improves it,
@@ -46,27 +47,35 @@ LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::solve(int max_iterati
   // finished level's round-off against its tolerance, which in float could re-open that level
   // and cycle. Candidates for entering (non-basic, not fixed, not fixed by their bounds) are the
   // variables with non-zero pricing multipliers (setRate).
-  for (int j = 0; j < kPricedVars; ++j) {
-    clearRate(j);
-  }
+  // (Past the variables in use the multipliers stay 0: reset() clears them.)
   for (int j = 0; j < n_ + 2 * m_; ++j) {  // the non-basic variables that can move
     if (!basic_[j] && upperOf(j) - lowerOf(j) > 0) {
       setRate(j);
+    } else {
+      clearRate(j);
     }
   }
   bool fresh = true;  // the level's reduced costs were just computed, not updated
   bool moved = true;  // the iterate changed since the level was last checked for its best bounds
+  // Level 0's reduced costs are computed only when it is not already at its best bounds (nextLevel
+  // computes those of the levels after it).
+  bool first_pending = true;
   while (true) {
     if (moved) {
       moved = false;
       if (atBestBounds(level_)) {
         holdAtBestBounds(level_);
+        first_pending = false;
         if (!nextLevel()) {
           return Status::Optimal;
         }
         fresh = true;
         continue;
       }
+    }
+    if (first_pending) {
+      refreshReducedCosts(level_);
+      first_pending = false;
     }
     if (iterations_ >= max_iterations) {
       return Status::IterationLimit;
@@ -254,34 +263,32 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initialize() {
   }
   tableau_ready_ = true;
   level_ = 0;
-  refreshReducedCosts(0);
 }
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBasis() {
   const int m = m_;
   const int n = n_;
-  for (int j = 0; j < kMaxVars; ++j) {
-    basic_[j] = false;
-  }
   // The old basic structurals (in basis order), and the rows whose own slack p_k or q_k was basic.
-  bool slack_row[dim(kMaxRows)];
-  for (int i = 0; i < m; ++i) {
-    slack_row[i] = false;
-  }
+  bool slack_row[dim(kMaxRows)] = {};  // (fixed size: a few stores, not a memset call)
   int nlu = 0;
   for (int i = 0; i < m; ++i) {
     const int j = basis_[i];
     if (j < n) {
       lu_col_[nlu++] = j;
-      basic_[j] = true;  // (setBasic below fills the rest)
     } else {
       slack_row[j < n + m ? j - n : j - n - m] = true;
     }
   }
-  nlu_ = nlu;
-  // Non-basic structurals where they were: at the same bound, or inside at the same value. Those
-  // away from 0 move the right-hand side.
+  for (int i = 0; i < m; ++i) {  // (basic_ marks exactly the old basis)
+    basic_[basis_[i]] = false;
+  }
+  for (int c = 0; c < nlu; ++c) {
+    basic_[lu_col_[c]] = true;  // (setBasic below fills the rest)
+  }
+  // Non-basic structurals where they were: at the same bound, or inside at the same value; those
+  // away from 0 move the rows. (The elastic slacks' bounds are the same as in the last solve, and a
+  // non-basic slack is always at 0.)
   int moved[dim(kMaxStruct)];
   int nmoved = 0;
   for (int j = 0; j < n; ++j) {
@@ -289,28 +296,30 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     const S hi = hi_(j);
     lo_v_[j] = lo;
     hi_v_[j] = hi;
+    if (basic_[j]) {
+      continue;
+    }
     const State st = state_[j];
     const S prev = st == kAtLower ? lo : (st == kAtUpper ? hi : value_(j));
     const S v = prev < lo ? lo : (prev > hi ? hi : prev);
     value_(j) = v;
     state_[j] = v <= lo ? kAtLower : (v >= hi ? kAtUpper : kInterior);
     moved[nmoved] = j;
-    nmoved += !basic_[j] && v != 0 ? 1 : 0;
+    nmoved += v != 0 ? 1 : 0;
   }
-  for (int j = n; j < n + 2 * m; ++j) {
-    lo_v_[j] = 0;
-    hi_v_[j] = std::numeric_limits<S>::infinity();
-    value_(j) = 0;
-    state_[j] = kAtLower;
-  }
+  // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
+  // carry more round-off than a cold start's, so it is not used.
+  const S kWarmPivot = S(1e-2);
+  const S tol = S(0.1) * SimplexTolerances<S>::pivot;
+  S rhs[dim(kMaxRows)];
+  S xb[dim(kMaxRows)];
+  int free_rows[dim(kMaxRows)];  // rows not yet pivoted on, without a basic slack
+  int nfree = 0;
   // Only the basis is factored (Gaussian elimination with row pivoting on the rows whose slack is
   // not basic), not the whole tableau: a call that needs no pivot never uses the tableau, and its
   // reduced costs come from the basis' dual solution. The pivot rows are those Gauss-Jordan on the
   // tableau would choose: each column on the free row where its entry is largest. lu_ is held by
   // row: lu_[i][c] is row i's entry in column c (basic structural lu_col_[c]).
-  S rhs[dim(kMaxRows)];
-  int free_rows[dim(kMaxRows)];  // rows not yet pivoted on, without a basic slack
-  int nfree = 0;
   for (int i = 0; i < m; ++i) {
     S r = b_(i);
     for (int k = 0; k < nmoved; ++k) {
@@ -318,15 +327,13 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     }
     rhs[i] = r;
     S* const row = lu_[i];
-    for (int c = 0; c < nlu; ++c) {
-      row[c] = A_(i, lu_col_[c]);
+    for (int c = 0; c < kMaxRows; ++c) {  // (0 past the basis: the elimination runs full rows)
+      const S a = A_(i, lu_col_[c]);
+      row[c] = c < nlu ? a : S(0);
     }
     free_rows[nfree] = i;
     nfree += slack_row[i] ? 0 : 1;
   }
-  // A pivot this small means an ill-conditioned basis for the new coefficients: its tableau would
-  // carry more round-off than a cold start's, so it is not used.
-  const S kWarmPivot = S(1e-2);
   for (int c = 0; c < nlu; ++c) {
     int at = -1;
     S best = kWarmPivot;
@@ -343,19 +350,24 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
     lu_row_[c] = r;
     const S* const prow = lu_[r];
     const S inv = S(1) / prow[c];
+    // The pivot row right of the pivot, 0 elsewhere: the update runs over full fixed-width rows
+    // (no loop bounds to test, vectorized on the host) and leaves the multipliers stored left of
+    // column c as they are.
+    S right[dim(kMaxRows)];
+    for (int cc = 0; cc < kMaxRows; ++cc) {
+      right[cc] = cc > c ? prow[cc] : S(0);
+    }
     for (int k = 0; k < nfree; ++k) {
       S* const row = lu_[free_rows[k]];
       const S f = row[c] * inv;
-      row[c] = f;  // (the multiplier: L below the diagonal in pivot order)
-      for (int cc = c + 1; cc < nlu; ++cc) {
-        row[cc] -= f * prow[cc];
+      for (int cc = 0; cc < kMaxRows; ++cc) {
+        row[cc] -= f * right[cc];
       }
+      row[c] = f;  // (the multiplier: L below the diagonal in pivot order)
       rhs[free_rows[k]] -= f * rhs[r];
     }
   }
   // Back substitution: the basic structurals' values.
-  S xb[dim(kMaxRows)];
-  const S tol = S(0.1) * SimplexTolerances<S>::pivot;
   for (int c = nlu - 1; c >= 0; --c) {
     const S* const row = lu_[lu_row_[c]];
     S v = rhs[lu_row_[c]];
@@ -370,6 +382,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
       return false;
     }
   }
+  nlu_ = nlu;
   for (int c = 0; c < nlu; ++c) {
     setBasic(lu_row_[c], lu_col_[c]);
     beta_(lu_row_[c]) = xb[c];
@@ -391,7 +404,6 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::initializeFromBa
   }
   tableau_ready_ = false;
   level_ = 0;
-  refreshReducedCosts(0);
   return true;
 }
 
@@ -476,12 +488,15 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::dualReducedCosts
     }
     y[lu_row_[c]] = v;
   }
-  for (int j = 0; j < n; ++j) {
-    S r = c_(l, j);
-    for (int i = 0; i < m; ++i) {
-      r -= y[i] * A_(i, j);
+  for (int j = 0; j < n; ++j) {  // (only a candidate's is used: 0 for the others)
+    S r = 0;
+    if (isCandidate(j)) {
+      r = c_(l, j);
+      for (int i = 0; i < m; ++i) {
+        r -= y[i] * A_(i, j);
+      }
     }
-    rc_[j] = basic_[j] ? S(0) : r;
+    rc_[j] = r;
   }
   S* const rp = rc_ + n;
   S* const rq = rc_ + n + m;
@@ -510,8 +525,9 @@ void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::fixSignificant()
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::atBestBounds(int l) const {
   for (int k = 0; k < ncost_[l]; ++k) {
-    const int j = cost_var_[l][k];
-    const S target = costOf(l, j) > 0 ? lowerOf(j) : upperOf(j);
+    const int e = cost_var_[l][k];
+    const int j = e & kVarMask;
+    const S target = (e & kBestUpper) != 0 ? upperOf(j) : lowerOf(j);
     if (basic_[j] || value_(j) != target) {
       return false;
     }
@@ -522,7 +538,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::atBestBounds(int
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::holdAtBestBounds(int l) {
   for (int k = 0; k < ncost_[l]; ++k) {
-    const int j = cost_var_[l][k];
+    const int j = cost_var_[l][k] & kVarMask;
     clearRate(j);
   }
 }
@@ -540,7 +556,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
     bool basic_cost = false;
     bool improving = false;
     for (int k = 0; k < ncost_[l]; ++k) {
-      const int j = cost_var_[l][k];
+      const int j = cost_var_[l][k] & kVarMask;
       if (basic_[j]) {
         basic_cost = true;
         break;
@@ -557,7 +573,7 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
       return true;
     }
     for (int k = 0; k < ncost_[l]; ++k) {
-      const int j = cost_var_[l][k];
+      const int j = cost_var_[l][k] & kVarMask;
       if (std::fabs(costOf(l, j)) > tol) {
         clearRate(j);
       }
@@ -568,15 +584,15 @@ bool LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::nextLevel() {
 
 template <typename S, int kMaxRows, int kMaxStruct, int kMaxLevels>
 void LexicographicSimplex<S, kMaxRows, kMaxStruct, kMaxLevels>::refreshReducedCosts(int l) {
-  for (int j = 0; j < kPricedVars; ++j) {
-    rc_[j] = S(0);
-  }
   for (int j = 0; j < n_; ++j) {
     rc_[j] = c_(l, j);
   }
   for (int i = 0; i < m_; ++i) {  // an elastic pair's weight, on p and on q
     rc_[n_ + i] = w_(l, i);
     rc_[n_ + m_ + i] = w_(l, i);
+  }
+  for (int j = n_ + 2 * m_; j < kPricedVars; ++j) {
+    rc_[j] = S(0);
   }
   bool basic_cost = false;
   for (int i = 0; i < m_; ++i) {

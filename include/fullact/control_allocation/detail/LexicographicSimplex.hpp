@@ -79,6 +79,10 @@ class LexicographicSimplex {
     start_.setZero();
     beta_.setZero();
     T_.setZero();  // the pivot works on full fixed-width rows; unused columns stay 0
+    for (int j = 0; j < kPricedVars; ++j) {  // (pricing runs over every lane; unused ones stay 0)
+      up_[j] = 0;
+      inside_[j] = 0;
+    }
     has_start_ = false;
     costs_changed_ = true;
   }
@@ -250,11 +254,14 @@ class LexicographicSimplex {
   bool basic_[dim(kMaxVars)]{};
   S up_[dim(kPricedVars)]{};  // pricing multipliers by state (setRate), 0 unless a candidate
   S inside_[dim(kPricedVars)]{};
-  // Per level, the variables with a non-zero cost (their costs: costOf), as small indices: the
-  // lists are most of the solver's memory otherwise.
-  static_assert(kMaxVars <= 255, "variable indices must fit a byte");
+  // Per level, the variables with a non-zero cost (their costs: costOf), as small indices, with
+  // kBestUpper set for a negative cost (the level's best is that variable's upper bound): the lists
+  // are most of the solver's memory otherwise.
+  static_assert(kMaxVars < 128, "variable indices must fit a byte with a flag");
+  static constexpr int kBestUpper = 0x80;
+  static constexpr int kVarMask = 0x7f;
   unsigned char cost_var_[dim(kMaxLevels)][dim(kMaxVars)]{};
-  int ncost_[dim(kMaxLevels)]{};
+  unsigned char ncost_[dim(kMaxLevels)]{};
   bool costs_changed_{true};  // cost_var_ must be rebuilt
   int level_{0};              // the level being optimized
   enum State : unsigned char { kAtLower, kAtUpper, kInterior };
