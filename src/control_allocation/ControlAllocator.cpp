@@ -326,9 +326,9 @@ ControlAllocation::Rotors ControlAllocation::allocatePrioritized(const Wrench& d
   for (int j = 0; j < n; ++j) {
     const float span = u_lp(j) - u_ref(j);
     if (u_ref(j) < lo(j) && span > 0.f) {
-      t = std::fmax(t, (lo(j) - u_ref(j)) / span);
+      t = fmaxOf(t, (lo(j) - u_ref(j)) / span);
     } else if (u_ref(j) > hi(j) && span < 0.f) {
-      t = std::fmax(t, (hi(j) - u_ref(j)) / span);
+      t = fmaxOf(t, (hi(j) - u_ref(j)) / span);
     }
   }
   t = t > 1.f ? 1.f : t;

@@ -183,8 +183,8 @@ PlantEvent SitlVehicle::advance() {
   return PlantEvent::None;
 }
 
-// The step count times the whole-microsecond period: what rounding the time in seconds gives, without
-// a library call per step.
+// The step count times the whole-microsecond period: what rounding the time in seconds gives,
+// without a library call per step.
 static_assert(1e6 / kScenarioStepHz == 1000.0, "the lockstep period is 1000 us");
 
 uint64_t SitlVehicle::timeUs() const { return sim_.steps() * 1000u; }
